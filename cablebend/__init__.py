@@ -1,0 +1,48 @@
+"""cablebend: bending stiffness of tensioned conductors (StS and TC section models).
+
+Library API (imported lazily, so the command line starts fast)::
+
+    from cablebend import load_conductor, SectionLaw, ModelOptions
+    cable = load_conductor("cardinal").to_cable()
+    law = SectionLaw(cable, tension=0.26 * cable.rated_tensile_strength, mu=0.5, model="tc")
+    result = law.evaluate(kappa)          # moment, ei_tangent, ei_secant ...
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+__version__ = "0.1.0"
+
+_EXPORTS = {
+    "Cable": "cablebend.geometry",
+    "Layer": "cablebend.geometry",
+    "ei_min": "cablebend.geometry",
+    "ei_max": "cablebend.geometry",
+    "Conductor": "cablebend.conductor",
+    "load_conductor": "cablebend.conductor",
+    "read_conductor": "cablebend.conductor",
+    "conductor_to_toml": "cablebend.conductor",
+    "shipped_names": "cablebend.conductor",
+    "contact_analysis": "cablebend.contact",
+    "SectionLaw": "cablebend.section",
+    "ModelOptions": "cablebend.section",
+    "SectionResult": "cablebend.section",
+    "Case": "cablebend.cases",
+    "build_cases": "cablebend.cases",
+    "parse_tensions": "cablebend.cases",
+    "ei_table": "cablebend.tables",
+    "show_table": "cablebend.tables",
+    "curvature_grid": "cablebend.tables",
+    "InputError": "cablebend.errors",
+    "AnalysisError": "cablebend.errors",
+}
+
+__all__ = ["__version__", *_EXPORTS]
+
+
+def __getattr__(name: str) -> Any:
+    if name in _EXPORTS:
+        return getattr(importlib.import_module(_EXPORTS[name]), name)
+    raise AttributeError(f"module 'cablebend' has no attribute {name!r}")

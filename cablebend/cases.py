@@ -1,0 +1,104 @@
+"""The shared analysis case set: tensions, friction coefficients and models.
+
+Every command (``ei``, ``show`` and the later ``loop``, ``deflect`` ...) takes the same
+``--tension``, ``--mu`` and model options; this module turns their text into validated
+numbers. A bare tension is a fraction of the RTS; ``39kN`` or ``39000N`` is absolute. Both
+must lie in (0, 1) RTS. Pure functions: no I/O.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+
+from cablebend.errors import InputError
+from cablebend.section import MODELS, ModelName
+
+_FORCE = re.compile(r"^\s*([0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(kN|N|MN)?\s*$")
+_UNITS = {None: None, "N": 1.0, "kN": 1e3, "MN": 1e6}
+
+
+@dataclass(frozen=True)
+class Case:
+    """One (model, tension, friction) combination.
+
+    Attributes:
+        model: ``tc`` or ``sts``.
+        tension: Cable tension H [N].
+        tension_rts: H as a fraction of the RTS [-].
+        mu: Friction coefficient [-].
+    """
+
+    model: ModelName
+    tension: float
+    tension_rts: float
+    mu: float
+
+
+def _items(text: str, option: str) -> list[str]:
+    items = [item.strip() for item in text.split(",")]
+    if not items or any(not item for item in items):
+        raise InputError(f"{option} = {text!r}: expected a comma-separated list of values")
+    return items
+
+
+def parse_tensions(text: str, rts: float) -> list[tuple[float, float]]:
+    """Tensions from ``0.13,0.26`` (fractions of RTS) or ``39kN,40000N`` (absolute).
+
+    Args:
+        text: The option text.
+        rts: Rated tensile strength [N].
+
+    Returns:
+        (tension [N], fraction of RTS [-]) per item.
+    """
+    result = []
+    for item in _items(text, "--tension"):
+        match = _FORCE.match(item)
+        if not match:
+            raise InputError(
+                f"--tension = {item!r}: expected a fraction of RTS (0.26) or a force with unit (39kN, 39000N)"
+            )
+        value = float(match.group(1))
+        unit = _UNITS[match.group(2)]
+        tension = value * rts if unit is None else value * unit
+        fraction = tension / rts
+        if not (0.0 < fraction < 1.0 and math.isfinite(fraction)):
+            raise InputError(
+                f"--tension = {item!r} is {fraction:.4g} RTS: outside the allowed range (0, 1) RTS "
+                f"(RTS = {rts / 1e3:g} kN)"
+            )
+        result.append((tension, fraction))
+    return result
+
+
+def parse_mus(text: str | None, default: float) -> list[float]:
+    """Friction coefficients from ``0.5,0.7``; ``None`` gives the conductor's default [-]."""
+    if text is None:
+        return [default]
+    result = []
+    for item in _items(text, "--mu"):
+        try:
+            value = float(item)
+        except ValueError:
+            raise InputError(f"--mu = {item!r}: expected a number in [0, inf)") from None
+        if not (value >= 0.0 and math.isfinite(value)):
+            raise InputError(f"--mu = {item!r}: outside the allowed range [0, inf) (mu = 0 is frictionless)")
+        result.append(value)
+    return result
+
+
+def parse_models(text: str) -> list[ModelName]:
+    """``tc``, ``sts`` or ``both`` (StS first, then TC)."""
+    if text == "both":
+        return ["sts", "tc"]
+    for model in MODELS:
+        if text == model:
+            return [model]
+    raise InputError(f"--model = {text!r}: allowed values are tc, sts, both")
+
+
+def build_cases(models: list[ModelName], tensions: list[tuple[float, float]], mus: list[float]) -> list[Case]:
+    """All model x tension x mu combinations, in that nesting order."""
+    return [Case(model, tension, fraction, mu) for model in models for tension, fraction in tensions for mu in mus]

@@ -1,0 +1,256 @@
+"""The ``cablebend`` command line: a thin layer over the library.
+
+Each command parses its options, loads a conductor, calls one library function, writes
+the table (stdout or ``-o FILE``) and maps errors to exit codes: 0 ok, 1 analysis
+failure, 2 bad input or usage. People's messages go to stderr; ``--quiet`` silences them.
+Physics modules are imported inside the commands so that ``--help`` stays fast.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, TypeVar
+
+import typer
+
+from cablebend import __version__
+from cablebend.errors import CablebendError, InputError
+
+if TYPE_CHECKING:
+    from cablebend.cases import Case
+    from cablebend.conductor import Conductor
+    from cablebend.section import ModelOptions
+
+app = typer.Typer(
+    name="cablebend",
+    help="Bending stiffness of tensioned conductors and wire ropes (StS and TC section models).",
+    add_completion=False,
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    rich_markup_mode=None,
+)
+
+T = TypeVar("T")
+
+# ---------------------------------------------------------------- shared options
+ConductorArg = Annotated[str, typer.Argument(help="Shipped conductor name (cardinal) or a TOML file path.")]
+TensionOpt = Annotated[
+    str,
+    typer.Option("--tension", help="Comma-separated tensions: fractions of RTS (0.26) or forces (39kN, 39000N)."),
+]
+MuOpt = Annotated[
+    str | None, typer.Option("--mu", help="Comma-separated friction coefficients (default: the conductor's).")
+]
+ModelOpt = Annotated[str, typer.Option("--model", help="Section model: tc, sts or both.")]
+CriterionOpt = Annotated[
+    str, typer.Option("--slip-criterion", help="StS gross-slip criterion: local (Eq. 12) or cumulative (capstan).")
+]
+ReadingOpt = Annotated[str, typer.Option("--tc-reading", help="TC reading: paper or compatible (docs/model.md).")]
+PressureOpt = Annotated[
+    str, typer.Option("--pressure-form", help="Inner-pressure form: balance, slip (Eq. 12) or literal (Eq. 6).")
+]
+EllipticityOpt = Annotated[str, typer.Option("--ellipticity", help="Hertz axis ratio: approx (Eq. 8) or exact.")]
+MindlinOpt = Annotated[str, typer.Option("--mindlin", help="Mindlin compliance: one-body (Eq. 15) or two-body.")]
+YieldOpt = Annotated[bool, typer.Option("--bearing-yield/--no-bearing-yield", help="Cap contact areas at R_cY.")]
+PhaseOpt = Annotated[
+    float | None, typer.Option("--phase-deg", help="Wire phase phi_0 of every layer [deg] (default 180/n).")
+]
+OutputOpt = Annotated[Path | None, typer.Option("-o", "--output", help="Write the CSV here instead of stdout.")]
+QuietOpt = Annotated[bool, typer.Option("--quiet", "-q", help="No messages on stderr.")]
+
+
+def _choice(option: str, value: str, allowed: tuple[str, ...]) -> str:
+    if value not in allowed:
+        raise InputError(f"{option} = {value!r}: allowed values are {', '.join(allowed)}")
+    return value
+
+
+def model_options(
+    slip_criterion: str, tc_reading: str, pressure_form: str, ellipticity: str, mindlin: str,
+    bearing_yield: bool, phase_deg: float | None,
+) -> ModelOptions:
+    """Validated :class:`ModelOptions` from the shared command-line options."""
+    from cablebend.contact import PRESSURE_FORMS
+    from cablebend.section import SLIP_CRITERIA, TC_READINGS, ModelOptions
+
+    if phase_deg is not None and not math.isfinite(phase_deg):
+        raise InputError(f"--phase-deg = {phase_deg!r}: must be a finite angle in degrees")
+    return ModelOptions(
+        slip_criterion=_choice("--slip-criterion", slip_criterion, SLIP_CRITERIA),  # type: ignore[arg-type]
+        tc_reading=_choice("--tc-reading", tc_reading, TC_READINGS),  # type: ignore[arg-type]
+        pressure_form=_choice("--pressure-form", pressure_form, PRESSURE_FORMS),  # type: ignore[arg-type]
+        ellipticity=_choice("--ellipticity", ellipticity, ("approx", "exact")),  # type: ignore[arg-type]
+        mindlin=_choice("--mindlin", mindlin, ("one-body", "two-body")),  # type: ignore[arg-type]
+        bearing_yield=bearing_yield,
+        phase=None if phase_deg is None else math.radians(phase_deg),
+    )
+
+
+def cases_for(conductor: Conductor, model: str, tension: str, mu: str | None) -> list[Case]:
+    """The model x tension x mu cases of the shared options."""
+    from cablebend.cases import build_cases, parse_models, parse_mus, parse_tensions
+
+    models = parse_models(model)
+    tensions = parse_tensions(tension, conductor.rated_tensile_strength_kn * 1e3)
+    mus = parse_mus(mu, conductor.friction_coefficient)
+    return build_cases(models, tensions, mus)
+
+
+def _say(quiet: bool, message: str) -> None:
+    if not quiet:
+        print(message, file=sys.stderr)
+
+
+def _run(action: Callable[[], T]) -> T:
+    """Run a command body; map cablebend errors to one stderr line and an exit code."""
+    try:
+        return action()
+    except CablebendError as error:
+        print(f"cablebend: error: {error}", file=sys.stderr)
+        raise typer.Exit(error.exit_code) from None
+    except OSError as error:
+        print(f"cablebend: error: {error.filename or ''}: {error.strerror}", file=sys.stderr)
+        raise typer.Exit(2) from None
+
+
+def _version(value: bool) -> None:
+    if value:
+        print(f"cablebend {__version__}")
+        raise typer.Exit(0)
+
+
+@app.callback()
+def main(
+    version: Annotated[
+        bool, typer.Option("--version", callback=_version, is_eager=True, help="Print the version and exit.")
+    ] = False,
+) -> None:
+    """Bending stiffness of tensioned conductors and wire ropes (StS and TC section models).
+
+    Example: cablebend ei cardinal --tension 0.26
+    """
+
+
+# ---------------------------------------------------------------- commands
+@app.command()
+def ei(
+    conductor: ConductorArg,
+    tension: TensionOpt = "0.26",
+    mu: MuOpt = None,
+    model: ModelOpt = "tc",
+    slip_criterion: CriterionOpt = "local",
+    tc_reading: ReadingOpt = "paper",
+    pressure_form: PressureOpt = "balance",
+    ellipticity: EllipticityOpt = "approx",
+    mindlin: MindlinOpt = "one-body",
+    bearing_yield: YieldOpt = True,
+    phase_deg: PhaseOpt = None,
+    kappa_min: Annotated[float, typer.Option("--kappa-min", help="Smallest curvature [1/m].")] = 1e-5,
+    kappa_max: Annotated[float, typer.Option("--kappa-max", help="Largest curvature [1/m].")] = 0.3,
+    points: Annotated[int, typer.Option("--points", help="Log-spaced curvature points.")] = 121,
+    output: OutputOpt = None,
+    quiet: QuietOpt = False,
+) -> None:
+    """Moment-curvature law M(kappa) and tangent/secant EI(kappa) as long-format CSV.
+
+    Example: cablebend ei cardinal --tension 0.13,0.26,0.40 --model both -o ei.csv
+    """
+
+    def body() -> None:
+        start = time.perf_counter()
+        from cablebend.conductor import load_conductor
+        from cablebend.io import write_table
+        from cablebend.tables import curvature_grid, ei_table
+
+        desc = load_conductor(conductor)
+        cases = cases_for(desc, model, tension, mu)
+        options = model_options(slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg)
+        grid = curvature_grid(kappa_min, kappa_max, points)
+        table = ei_table(desc.to_cable(), cases, grid, options)
+        write_table(table, output, sys.stdout)
+        _say(quiet, f"cablebend ei: {desc.name}, {len(cases)} case(s) x {points} curvatures, "
+             f"{table.rows} rows in {time.perf_counter() - start:.2f} s")
+
+    _run(body)
+
+
+@app.command()
+def show(
+    conductor: ConductorArg,
+    tension: TensionOpt = "0.26",
+    mu: MuOpt = None,
+    model: ModelOpt = "tc",
+    slip_criterion: CriterionOpt = "local",
+    tc_reading: ReadingOpt = "paper",
+    pressure_form: PressureOpt = "balance",
+    ellipticity: EllipticityOpt = "approx",
+    mindlin: MindlinOpt = "one-body",
+    bearing_yield: YieldOpt = True,
+    phase_deg: PhaseOpt = None,
+    output: OutputOpt = None,
+    quiet: QuietOpt = False,
+) -> None:
+    """Derived per-layer table: radii, lay lengths, T_0, contacts, ellipses, yield, eta, first slip, EI bounds.
+
+    Example: cablebend show cardinal --tension 0.26
+    """
+
+    def body() -> None:
+        from cablebend.conductor import load_conductor
+        from cablebend.io import write_table
+        from cablebend.tables import show_table
+
+        desc = load_conductor(conductor)
+        cases = cases_for(desc, model, tension, mu)
+        options = model_options(slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg)
+        table = show_table(desc.to_cable(), cases, options)
+        write_table(table, output, sys.stdout)
+        first = table.data
+        _say(quiet, f"cablebend show: {desc.name}: EI_min = {first['ei_min_n_m2'][0]:.6g} N m2, "
+             f"EI_max = {first['ei_max_n_m2'][0]:.6g} N m2")
+
+    _run(body)
+
+
+@app.command()
+def conductors() -> None:
+    """List the shipped conductors (name and description) as CSV.
+
+    Example: cablebend conductors
+    """
+
+    def body() -> None:
+        from cablebend.conductor import load_conductor, shipped_names
+
+        print("name,rated_tensile_strength_kn,friction_coefficient,description")
+        for name in shipped_names():
+            desc = load_conductor(name)
+            print(f"{desc.name},{desc.rated_tensile_strength_kn!r},{desc.friction_coefficient!r},\"{desc.description}\"")
+
+    _run(body)
+
+
+@app.command()
+def validate(
+    file: Annotated[Path, typer.Argument(help="Conductor TOML file to check.")],
+    quiet: QuietOpt = False,
+) -> None:
+    """Check a conductor TOML file; exit 0 when valid, 2 with a one-line reason when not.
+
+    Example: cablebend validate my_conductor.toml
+    """
+
+    def body() -> None:
+        from cablebend.conductor import read_conductor
+        from cablebend.geometry import ei_max, ei_min
+
+        desc = read_conductor(file)
+        cable = desc.to_cable()
+        _say(quiet, f"{file}: valid: {desc.name}, {cable.wire_total} wires in {cable.layer_count} layers, "
+             f"EI_min = {ei_min(cable):.6g} N m2, EI_max = {ei_max(cable):.6g} N m2")
+
+    _run(body)

@@ -1,0 +1,308 @@
+"""Conductor descriptions: the TOML schema (pydantic v2), loading, saving, shipped files.
+
+Units are explicit in the key names (``wire_diameter_mm``, ``youngs_modulus_gpa``,
+``lay_angle_deg`` ...); :func:`Conductor.to_cable` converts once to the SI
+:class:`cablebend.geometry.Cable` used by the physics modules.
+
+Validation rejects, with a one-line message naming the field, the value and the allowed
+range: non-positive sizes or moduli, Poisson ratios outside (0, 0.5), lay angles outside
+(0°, 45°), wire counts that do not fit around their layer, adjacent layers with the same
+lay direction (outside the model: the TC paper treats reversed-lay strands only), a
+negative friction coefficient (mu = 0 is a valid limit), unknown keys.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from collections.abc import Callable
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from cablebend.errors import InputError
+from cablebend.geometry import Cable, Layer, touching_lay_radii
+
+#: Default bearing yield strength of a contact pair [MPa] (TC paper: 240 MPa "in all cases").
+DEFAULT_BEARING_YIELD_MPA = 240.0
+#: Relative slack in the fit and touching-radius checks: a 1 + 6 strand of equal wires
+#: fits exactly (2 R sin(pi/6) = d), so the test must accept equality despite rounding.
+FIT_RTOL = 1e-6
+
+
+def _interval(lo: float, hi: float, lo_open: bool, hi_open: bool, unit: str) -> Callable[[float], float]:
+    """A validator that accepts lo < v < hi (or <= where closed) and names the range."""
+    text = f"{'(' if lo_open else '['}{lo:g}, {'inf' if math.isinf(hi) else f'{hi:g}'}{')' if hi_open else ']'}"
+
+    def check(value: float) -> float:
+        above = value > lo if lo_open else value >= lo
+        below = value < hi if hi_open else value <= hi
+        if not (above and below and math.isfinite(value)):
+            raise ValueError(f"{value!r} is outside the allowed range {text}{unit}")
+        return value
+
+    return check
+
+
+Positive = Annotated[float, AfterValidator(_interval(0.0, math.inf, True, True, ""))]
+PositiveMm = Annotated[float, AfterValidator(_interval(0.0, math.inf, True, True, " mm"))]
+PositiveGpa = Annotated[float, AfterValidator(_interval(0.0, math.inf, True, True, " GPa"))]
+PositiveMpa = Annotated[float, AfterValidator(_interval(0.0, math.inf, True, True, " MPa"))]
+Poisson = Annotated[float, AfterValidator(_interval(0.0, 0.5, True, True, ""))]
+LayAngle = Annotated[float, AfterValidator(_interval(0.0, 45.0, True, True, " deg"))]
+Friction = Annotated[float, AfterValidator(_interval(0.0, math.inf, False, True, ""))]
+
+_STRICT = ConfigDict(extra="forbid", frozen=True)
+
+
+class Sources(BaseModel):
+    """Where each figure of the description comes from (free text)."""
+
+    model_config = _STRICT
+    geometry: str = Field(description="Wire counts, diameters, lay angles.")
+    youngs_modulus: str = Field(description="Young's moduli.")
+    poisson_ratio: str = Field(description="Poisson ratios.")
+    rated_tensile_strength: str = Field(description="Rated tensile strength.")
+    friction_coefficient: str = Field(description="Default friction coefficient.")
+    bearing_yield: str = Field(description="Bearing yield strengths of the contact pairs.")
+    assumptions: list[str] = Field(default_factory=list, description="Figures that are assumptions.")
+
+
+class BearingYield(BaseModel):
+    """Bearing yield strength R_cY of one pair of wire materials."""
+
+    model_config = _STRICT
+    materials: tuple[str, str] = Field(description="The two materials, in any order.")
+    strength_mpa: PositiveMpa = Field(description="Bearing yield strength R_cY [MPa].")
+
+
+class Core(BaseModel):
+    """The single straight core wire (layer 0)."""
+
+    model_config = _STRICT
+    wire_diameter_mm: PositiveMm = Field(description="Wire diameter [mm].")
+    youngs_modulus_gpa: PositiveGpa = Field(description="Young's modulus [GPa].")
+    poisson_ratio: Poisson = Field(description="Poisson ratio, in (0, 0.5).")
+    material: str = Field(description="Material name, e.g. 'steel' or 'aluminium'.")
+
+
+class WireLayer(BaseModel):
+    """One helical layer of identical wires; give ``lay_angle_deg`` or ``lay_length_mm``."""
+
+    model_config = _STRICT
+    wire_count: Annotated[int, AfterValidator(lambda n: _count(n))] = Field(description="Wires in the layer, >= 3.")
+    wire_diameter_mm: PositiveMm = Field(description="Wire diameter [mm].")
+    youngs_modulus_gpa: PositiveGpa = Field(description="Young's modulus [GPa].")
+    poisson_ratio: Poisson = Field(description="Poisson ratio, in (0, 0.5).")
+    lay_angle_deg: LayAngle | None = Field(default=None, description="Lay angle from the cable axis, in (0, 45) deg.")
+    lay_length_mm: PositiveMm | None = Field(default=None, description="Lay length (pitch) [mm], instead of the angle.")
+    lay_direction: Literal["left", "right"] = Field(description="Lay direction; adjacent layers must differ.")
+    lay_radius_mm: PositiveMm | None = Field(
+        default=None, description="Radius of the wire axes [mm]; default: touching the layer below."
+    )
+    material: str = Field(description="Material name.")
+
+
+def _count(n: int) -> int:
+    if n < 3:
+        raise ValueError(f"{n!r} is outside the allowed range [3, inf) wires")
+    return n
+
+
+class Conductor(BaseModel):
+    """A conductor description as written in a TOML file (units in the key names)."""
+
+    model_config = _STRICT
+    name: str = Field(min_length=1, description="Short name used on the command line.")
+    description: str = Field(description="Free text: designation, standard, construction.")
+    rated_tensile_strength_kn: Positive = Field(description="Rated tensile strength RTS [kN].")
+    friction_coefficient: Friction = Field(description="Default inter-wire friction coefficient mu, >= 0.")
+    default_bearing_yield_mpa: PositiveMpa = Field(
+        default=DEFAULT_BEARING_YIELD_MPA, description="R_cY of pairs not listed in bearing_yield [MPa]."
+    )
+    bearing_yield: list[BearingYield] = Field(default_factory=list, description="R_cY per material pair.")
+    sources: Sources
+    core: Core
+    layers: list[WireLayer] = Field(min_length=1, description="Helical layers, innermost first.")
+
+    @model_validator(mode="after")
+    def _construction(self) -> Conductor:
+        check_construction(self)
+        return self
+
+    # ------------------------------------------------------------------ derived
+    def lay_radii_m(self) -> list[float]:
+        """Lay radius of every layer, core first [m] (user value or touching)."""
+        diameters = [self.core.wire_diameter_mm * 1e-3] + [lay.wire_diameter_mm * 1e-3 for lay in self.layers]
+        touching = touching_lay_radii(diameters)
+        radii = [0.0]
+        for i, lay in enumerate(self.layers, start=1):
+            radii.append(lay.lay_radius_mm * 1e-3 if lay.lay_radius_mm is not None else radii[-1] + touching[i] - touching[i - 1])
+        return radii
+
+    def lay_angles_rad(self) -> list[float]:
+        """Lay angle of every layer, core (0) first [rad]; from the lay length if given."""
+        radii = self.lay_radii_m()
+        angles = [0.0]
+        for i, lay in enumerate(self.layers, start=1):
+            if lay.lay_angle_deg is not None:
+                angles.append(math.radians(lay.lay_angle_deg))
+            else:
+                assert lay.lay_length_mm is not None
+                angles.append(math.atan(2.0 * math.pi * radii[i] / (lay.lay_length_mm * 1e-3)))
+        return angles
+
+    def bearing_yield_pa(self, first: str, second: str) -> float:
+        """R_cY of the pair of materials (first, second) [Pa]."""
+        for entry in self.bearing_yield:
+            if sorted(entry.materials) == sorted((first, second)):
+                return entry.strength_mpa * 1e6
+        return self.default_bearing_yield_mpa * 1e6
+
+    def to_cable(self) -> Cable:
+        """The SI :class:`Cable` of this description."""
+        radii = self.lay_radii_m()
+        angles = self.lay_angles_rad()
+        core = self.core
+        layers = [Layer(1, core.wire_diameter_mm * 1e-3, core.youngs_modulus_gpa * 1e9, core.poisson_ratio, 0.0, 0.0, core.material)]
+        for i, lay in enumerate(self.layers, start=1):
+            layers.append(
+                Layer(
+                    lay.wire_count, lay.wire_diameter_mm * 1e-3, lay.youngs_modulus_gpa * 1e9, lay.poisson_ratio,
+                    angles[i], radii[i], lay.material, lay.lay_direction,
+                )
+            )
+        pairs = [math.nan] + [self.bearing_yield_pa(layers[i].material, layers[i - 1].material) for i in range(1, len(layers))]
+        return Cable(self.name, tuple(layers), self.rated_tensile_strength_kn * 1e3, self.friction_coefficient, tuple(pairs))
+
+
+def check_construction(conductor: Conductor) -> None:
+    """Cross-field checks of a description; raises ValueError naming field, value, range.
+
+    - exactly one of ``lay_angle_deg`` / ``lay_length_mm`` per layer, and the angle from a
+      lay length in (0, 45) deg;
+    - a user lay radius not below the touching radius R_{i-1} + (d_{i-1} + d_i)/2;
+    - n_i wires of diameter d_i fit on radius R_i: 2 R_i sin(pi/n_i) >= d_i (planar chord
+      test, relative slack FIT_RTOL);
+    - adjacent layers of opposite lay direction (reversed lay; same-direction lay is
+      outside the model of the TC paper).
+    """
+    diameters = [conductor.core.wire_diameter_mm] + [lay.wire_diameter_mm for lay in conductor.layers]
+    radius_mm = 0.0
+    for i, lay in enumerate(conductor.layers):
+        where = f"layers[{i}]"
+        if (lay.lay_angle_deg is None) == (lay.lay_length_mm is None):
+            raise ValueError(f"{where}: give exactly one of lay_angle_deg or lay_length_mm")
+        touching = radius_mm + 0.5 * (diameters[i] + diameters[i + 1])
+        if lay.lay_radius_mm is not None:
+            if lay.lay_radius_mm < touching * (1.0 - FIT_RTOL):
+                raise ValueError(
+                    f"{where}.lay_radius_mm = {lay.lay_radius_mm!r} is below the touching radius "
+                    f"{touching:.4g} mm (the wires would overlap the layer below)"
+                )
+            radius_mm = lay.lay_radius_mm
+        else:
+            radius_mm = touching
+        if lay.lay_length_mm is not None:
+            angle = math.degrees(math.atan(2.0 * math.pi * radius_mm / lay.lay_length_mm))
+            if not 0.0 < angle < 45.0:
+                raise ValueError(
+                    f"{where}.lay_length_mm = {lay.lay_length_mm!r} gives a lay angle of {angle:.3g} deg, "
+                    f"outside the allowed range (0, 45) deg (lay length > {2.0 * math.pi * radius_mm:.4g} mm)"
+                )
+        d = lay.wire_diameter_mm
+        ratio = d / (2.0 * radius_mm)
+        max_count = math.floor(math.pi / math.asin(ratio) * (1.0 + FIT_RTOL)) if ratio < 1.0 else 1
+        if lay.wire_count > max_count:
+            raise ValueError(
+                f"{where}.wire_count = {lay.wire_count!r}: {lay.wire_count} wires of {d:g} mm do not fit "
+                f"on a lay radius of {radius_mm:.4g} mm (allowed range [3, {max_count}])"
+            )
+        if i > 0 and lay.lay_direction == conductor.layers[i - 1].lay_direction:
+            raise ValueError(
+                f"{where}.lay_direction = {lay.lay_direction!r} is the same as layers[{i - 1}]: "
+                "same-direction lay is outside the model (allowed: the opposite of the layer below)"
+            )
+
+
+def _location(loc: tuple[int | str, ...]) -> str:
+    text = ""
+    for part in loc:
+        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
+    return text
+
+
+def format_validation_error(error: ValidationError, origin: str) -> str:
+    """One line for the first problem of a ValidationError: origin, field path, value, range."""
+    first = error.errors(include_url=False)[0]
+    path = _location(tuple(first["loc"]))
+    kind = first["type"]
+    message = str(first["msg"]).removeprefix("Value error, ")
+    value = first.get("input")
+    if kind == "extra_forbidden":
+        return f"{origin}: {path}: unknown key (check the spelling; see docs/schema.md)"
+    if kind == "missing":
+        return f"{origin}: {path}: required key is missing"
+    if kind == "value_error":
+        return f"{origin}: {path} = {message}" if path else f"{origin}: {message}"
+    return f"{origin}: {path} = {value!r}: {message}"
+
+
+def parse_conductor(data: dict[str, Any], origin: str = "<conductor>") -> Conductor:
+    """Validate a dictionary (parsed TOML) into a :class:`Conductor`; raises InputError."""
+    try:
+        return Conductor.model_validate(data)
+    except ValidationError as error:
+        raise InputError(format_validation_error(error, origin)) from None
+
+
+def read_conductor(path: Path) -> Conductor:
+    """Read and validate a conductor TOML file; raises InputError (one line)."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as error:
+        raise InputError(f"{path}: cannot read the file ({error.strerror})") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as error:
+        raise InputError(f"{path}: invalid TOML: {error}") from None
+    return parse_conductor(data, str(path))
+
+
+def conductor_to_toml(conductor: Conductor) -> str:
+    """The TOML text of a description (tomli-w); reads back to an equal Conductor."""
+    import tomli_w
+
+    return tomli_w.dumps(conductor.model_dump(mode="json", exclude_none=True))
+
+
+def shipped_directory() -> Path:
+    """Folder of the shipped conductor files (packaged copy first, then the source tree)."""
+    here = Path(__file__).resolve().parent
+    packaged = here / "_conductors"
+    if packaged.is_dir():
+        return packaged
+    return here.parent / "conductors"
+
+
+def shipped_names() -> list[str]:
+    """Names of the shipped conductors, sorted."""
+    return sorted(path.stem for path in shipped_directory().glob("*.toml"))
+
+
+def load_conductor(spec: str | Path) -> Conductor:
+    """A shipped conductor by name (``cardinal``) or a description file by path.
+
+    Raises:
+        InputError: unknown name, unreadable file or invalid description.
+    """
+    text = str(spec)
+    path = Path(text)
+    if text.endswith(".toml") or path.exists() or "/" in text:
+        return read_conductor(path)
+    candidate = shipped_directory() / f"{text.lower()}.toml"
+    if candidate.is_file():
+        return read_conductor(candidate)
+    names = ", ".join(shipped_names())
+    raise InputError(f"CONDUCTOR = {text!r}: not a shipped conductor ({names}) nor a file path")

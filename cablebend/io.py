@@ -1,0 +1,59 @@
+"""Writing tables: CSV at full precision (shortest round-trip repr), atomically to files.
+
+A file is written to a temporary sibling and renamed only once complete, so a failure
+never leaves a half-written CSV that looks valid.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from pathlib import Path
+from typing import TextIO
+
+from cablebend.tables import Table
+
+
+def format_value(value: object) -> str:
+    """A CSV cell: floats as ``repr`` (shortest round trip), booleans as true/false.
+
+    NaN marks "not applicable" (e.g. point-contact columns of a line contact) and is
+    written as an empty cell; analysis results are checked finite before they get here.
+    """
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        if math.isnan(value):
+            return ""
+        return repr(value)
+    return str(value)
+
+
+def table_text(table: Table) -> str:
+    """The CSV text of a table, header first, ``\\n`` line ends."""
+    columns = list(table.columns)
+    lines = [",".join(columns)]
+    data = [table.data[name] for name in columns]
+    for row in zip(*data, strict=True):
+        lines.append(",".join(format_value(v) for v in row))
+    return "\n".join(lines) + "\n"
+
+
+def write_table(table: Table, path: Path | None, stdout: TextIO) -> None:
+    """Write the CSV to ``path`` atomically, or to ``stdout`` when path is None."""
+    text = table_text(table)
+    if path is None:
+        stdout.write(text)
+        stdout.flush()
+        return
+    path = Path(path)
+    directory = path.parent if str(path.parent) else Path(".")
+    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8", newline="") as out:
+            out.write(text)
+        os.replace(temporary, path)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise

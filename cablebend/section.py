@@ -1,0 +1,434 @@
+"""Section models: the moment–curvature law M(kappa) of a tensioned strand, StS and TC.
+
+Pipeline stage 3. SI units: curvature [1/m], moment [N m], stiffness [N m^2].
+
+Two laws share one wire bookkeeping (TC paper = Paradis & Légeron; notes/physics.md):
+
+* **StS** (Papailiou 1997; TC paper Eqs. (11)–(13)): a wire is stuck, with tension
+  increment Delta T = E A R sin(phi) cos^2(beta) kappa (Eq. (13)), until its gross-slip
+  onset curvature kappa_s; afterwards its increment stays at the value it had at onset.
+  Two slip criteria give kappa_s:
+
+  - ``local`` (Hong et al. 2005; TC paper Eq. (12), default): the tension gradient
+    E A R cos^2(beta) |cos(phi)| kappa reaches mu times the local pressure per radian, the
+    pressure being that of Eqs. (3)/(13) with the current (stick or frozen) tensions of the
+    wire and of the outer layers at the same angle. The pressure is piecewise linear in
+    kappa (it bends where an outer layer slips at that angle), so kappa_s is solved exactly,
+    segment by segment.
+  - ``cumulative`` (Papailiou's capstan criterion, notes §5): kappa_s(phi) =
+    T~ g(psi) / (E A R cos^2(beta) sin(psi)), psi the angle from the neutral axis,
+    g = exp(lambda psi) - 1 on the tension side and 1 - exp(-lambda psi) on the compression
+    side, lambda = mu sin(beta), T~ = T_0 + C / sin(beta).
+
+  Either way a wire whose own tension would drop to zero slips there (a wire carries no
+  compression; notes §3, §11).
+
+* **TC** (TC paper Eqs. (14)–(18)): wires of layers >= 2 are in Mindlin micro-slip at
+  their point contacts with the layer below. The gross-slip onset is the same condition
+  (Q >= mu P is Eq. (12)), so kappa_s is shared with the local StS criterion; below it the
+  tension increment is relieved by the contact displacement delta u of Eq. (15).
+  Readings (docs/model.md):
+
+  - ``paper`` (default): |Delta T| = |Delta T_stick| - E A sin(beta) delta u / (R Delta phi),
+    the sign of sin(phi) kept, not clipped at zero (notes §6);
+  - ``compatible``: the strain-compatible smeared solution
+    Delta T = Delta T_stick / (1 + c_sec E A sin(beta) Delta phi / R), c_sec = delta u / Q
+    the secant Mindlin compliance at the stick load ratio.
+
+  At gross slip a wire keeps its last T_elast (notes §6: freezing at T_stick would make
+  M jump). Layer 1 on the straight core is a line contact and follows StS with the local
+  criterion (TC paper, before Eq. (4)).
+
+Moment (notes §7): M = EI_min kappa + sum_wires Delta T R sin(phi) cos(beta), with the
+increment Delta T = T - T_0, not the literal T of Eq. (19). Tangent dM/dkappa and secant
+M/kappa are both returned; at kappa = 0 the secant is the linearised value (the tangent).
+In the TC paper reading the tangent can fall below EI_min, even below zero, just before a
+wire slips, where d(1 - Q/(mu P))^(2/3)/dkappa is unbounded: it is reported as it is.
+
+Only kappa >= 0 is evaluated directly; M(-kappa) = -M(kappa), exact for a wire set
+symmetric about the neutral axis (the default phase pi/n_i).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from cablebend.contact import (
+    Ellipticity,
+    LayerContact,
+    Mindlin,
+    PressureForm,
+    contact_analysis,
+    initial_tensions,
+    pressure_weights,
+)
+from cablebend.geometry import Cable, FloatArray, ei_max, ei_min, wire_phases
+
+ModelName = Literal["tc", "sts"]
+SlipCriterion = Literal["local", "cumulative"]
+TcReading = Literal["paper", "compatible"]
+
+MODELS: tuple[ModelName, ...] = ("tc", "sts")
+SLIP_CRITERIA: tuple[SlipCriterion, ...] = ("local", "cumulative")
+TC_READINGS: tuple[TcReading, ...] = ("paper", "compatible")
+
+#: Below this load ratio x = Q/(mu P) the compatible reading uses the series of
+#: h(x) = (1 - (1 - x)^(2/3)) / x; the truncation error is below 1e-12.
+_SERIES_X = 1e-4
+#: Smallest 1 - x used in (1 - x)^(-1/3): keeps the (finite, steep) tangent finite.
+_TINY = 1e-300
+
+
+@dataclass(frozen=True)
+class ModelOptions:
+    """Modelling choices of the section law; defaults are the documented readings.
+
+    Attributes:
+        slip_criterion: StS criterion, ``local`` (Eq. (12), default) or ``cumulative``.
+        tc_reading: ``paper`` (default) or ``compatible`` (notes §6).
+        pressure_form: Outer-layer pressure term, ``balance`` (default), ``slip``,
+            ``literal`` (contact.PRESSURE_FORMS).
+        ellipticity: Hertz axis ratio, ``approx`` (Eq. (8), default) or ``exact``.
+        mindlin: ``one-body`` (Eq. (15), default) or ``two-body`` compliance.
+        bearing_yield: Apply the bearing-yield cap on contact areas (default True).
+        phase: Wire phase phi_0 [rad] for every layer; ``None`` = pi / n_i (default).
+    """
+
+    slip_criterion: SlipCriterion = "local"
+    tc_reading: TcReading = "paper"
+    pressure_form: PressureForm = "balance"
+    ellipticity: Ellipticity = "approx"
+    mindlin: Mindlin = "one-body"
+    bearing_yield: bool = True
+    phase: float | None = None
+
+
+@dataclass(frozen=True)
+class SectionResult:
+    """M(kappa) and its stiffnesses on a curvature grid.
+
+    Attributes:
+        curvature: kappa [1/m].
+        moment: M [N m].
+        ei_tangent: dM/dkappa [N m^2].
+        ei_secant: M/kappa (tangent at kappa = 0) [N m^2].
+        slipped_fraction: Fraction of helical wires in gross slip [-].
+    """
+
+    curvature: FloatArray
+    moment: FloatArray
+    ei_tangent: FloatArray
+    ei_secant: FloatArray
+    slipped_fraction: FloatArray
+
+
+@dataclass(frozen=True)
+class _Wires:
+    """Flattened helical wires (layers 1 ... N) and their per-wire constants (SI)."""
+
+    layer: np.ndarray  # layer index i [-]
+    phi: FloatArray  # angle from the neutral axis [rad]
+    stick: FloatArray  # S = E A R sin(phi) cos^2(beta): dDelta T/dkappa in stick [N m]
+    gradient: FloatArray  # G = E A R cos^2(beta) |cos(phi)|: tension gradient per kappa [N m]
+    lever: FloatArray  # R sin(phi) cos(beta): moment arm of the wire tension [m]
+    initial_tension: FloatArray  # T_0 [N]
+    onset: FloatArray  # gross-slip onset curvature kappa_s [1/m]
+    compliant: np.ndarray  # bool: wire follows the TC law (layers >= 2, model tc)
+    p0: FloatArray  # pressure per radian at kappa = 0 [N/rad]
+    p_slope: FloatArray  # own-tension slope of the pressure, W_ii S [N m/rad]
+    p_coef: FloatArray  # (wires, N) outer-layer slopes W_ik S_k(phi) [N m/rad]
+    p_break: FloatArray  # (wires, N) outer-layer onsets kappa_sk(phi) [1/m]
+    relief: FloatArray  # E A sin(beta) D / R: relief per unit mu P (1-(1-x)^(2/3)) [-]
+    smear: FloatArray  # E A sin(beta) Delta phi D / R: compatible-reading factor [-]
+
+
+def _first_crossing(
+    gradient: FloatArray,
+    mu: float,
+    p0: float | FloatArray,
+    slope: FloatArray,
+    coef: FloatArray,
+    breaks: FloatArray,
+) -> FloatArray:
+    """Smallest kappa >= 0 with G kappa >= mu p(kappa), p piecewise linear [1/m].
+
+    p(kappa) = p0 + slope kappa + sum_k coef_k min(kappa, break_k): the pressure per radian
+    of Eq. (12) with outer layers that freeze at their own onsets. Solved exactly on each
+    linear segment; ``inf`` where the wire never slips.
+    """
+    size = gradient.shape[0]
+    p0_arr = np.broadcast_to(np.asarray(p0, dtype=np.float64), (size,))
+    if mu == 0.0:
+        return np.zeros(size)
+    result = np.full(size, np.inf)
+    found = np.zeros(size, dtype=bool)
+    sorted_breaks = np.sort(breaks, axis=1)
+    lows = np.concatenate([np.zeros((size, 1)), sorted_breaks], axis=1)
+    highs = np.concatenate([sorted_breaks, np.full((size, 1), np.inf)], axis=1)
+    for s in range(lows.shape[1]):
+        lo = lows[:, s]
+        hi = highs[:, s]
+        usable = ~found & np.isfinite(lo)
+        if not usable.any():
+            break
+        active = breaks > lo[:, None]
+        seg_slope = slope + np.sum(np.where(active, coef, 0.0), axis=1)
+        frozen = np.where(active, 0.0, coef * np.where(np.isfinite(breaks), breaks, 0.0))
+        intercept = p0_arr + np.sum(frozen, axis=1)
+        lo_safe = np.where(np.isfinite(lo), lo, 0.0)
+        f_lo = gradient * lo_safe - mu * (intercept + seg_slope * lo_safe)
+        denom = gradient - mu * seg_slope
+        with np.errstate(divide="ignore", invalid="ignore"):
+            inner = np.where(denom > 0.0, mu * intercept / denom, np.inf)
+        candidate = np.where(f_lo >= 0.0, lo_safe, np.where(inner <= hi, inner, np.inf))
+        hit = usable & np.isfinite(candidate)
+        result = np.where(hit, candidate, result)
+        found |= hit
+    return result
+
+
+class SectionLaw:
+    """Monotonic moment–curvature law of one cable at one tension and friction.
+
+    Args:
+        cable: The strand.
+        tension: Cable tension H [N], > 0.
+        mu: Friction coefficient [-], >= 0.
+        model: ``tc`` or ``sts``.
+        options: Modelling choices (``ModelOptions``).
+    """
+
+    def __init__(
+        self,
+        cable: Cable,
+        tension: float,
+        mu: float,
+        model: ModelName = "tc",
+        options: ModelOptions | None = None,
+    ) -> None:
+        self.cable = cable
+        self.tension = float(tension)
+        self.mu = float(mu)
+        self.model: ModelName = model
+        self.options = options or ModelOptions()
+        self.ei_min = ei_min(cable)
+        self.ei_max = ei_max(cable)
+        opts = self.options
+        self.contacts: tuple[LayerContact, ...] = contact_analysis(
+            cable, self.tension, opts.pressure_form, opts.ellipticity, opts.mindlin,
+            opts.bearing_yield,
+        )
+        self._t0 = initial_tensions(cable, self.tension)
+        self._weights = pressure_weights(cable, opts.pressure_form)
+        self.wires = self._build_wires()
+
+    # ----------------------------------------------------------------- wire set
+    def _layer_constants(self, i: int, phi: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """S_i(phi) = E A R sin(phi) cos^2(beta) and G_i(phi) = E A R cos^2(beta)|cos(phi)| [N m]."""
+        lay = self.cable.layers[i]
+        ear = lay.youngs_modulus * lay.wire_area * lay.lay_radius * math.cos(lay.lay_angle) ** 2
+        return ear * np.sin(phi), ear * np.abs(np.cos(phi))
+
+    def _local_onsets(self, i: int, phi: FloatArray) -> dict[int, FloatArray]:
+        """Local-criterion onsets kappa_s of layers N ... i at the angles ``phi`` [1/m].
+
+        Eq. (12) with Eq. (13) tensions; each outer layer k freezes at its own onset at the
+        same angle, evaluated first (outer layers do not feel the inner ones).
+        """
+        n_layers = self.cable.layer_count
+        w = self._weights
+        t0 = self._t0
+        onsets: dict[int, FloatArray] = {}
+        for k in range(n_layers, i - 1, -1):
+            s_k, g_k = self._layer_constants(k, phi)
+            outer = list(range(k + 1, n_layers + 1))
+            coef = np.stack([w[k, m] * self._layer_constants(m, phi)[0] for m in outer], axis=1) \
+                if outer else np.zeros((phi.size, 0))
+            breaks = np.stack([onsets[m] for m in outer], axis=1) if outer else np.zeros((phi.size, 0))
+            p0 = float(w[k] @ t0)
+            kappa_s = _first_crossing(g_k, self.mu, p0, w[k, k] * s_k, coef, breaks)
+            onsets[k] = self._tension_guard(kappa_s, float(t0[k]), s_k)
+        return onsets
+
+    @staticmethod
+    def _tension_guard(kappa_s: FloatArray, t0: float, stick: FloatArray) -> FloatArray:
+        """Cap the onset where the wire's own tension T_0 + S kappa reaches zero [1/m]."""
+        with np.errstate(divide="ignore"):
+            zero_tension = np.where(stick < 0.0, t0 / np.maximum(-stick, 1e-300), np.inf)
+        return np.minimum(kappa_s, zero_tension)
+
+    def _cumulative_onsets(self, i: int, phi: FloatArray) -> FloatArray:
+        """Papailiou's capstan onsets kappa_s(phi) of layer i (notes §5) [1/m]."""
+        lay = self.cable.layers[i]
+        w = self._weights
+        t0 = self._t0
+        outer_term = float(w[i, i + 1 :] @ t0[i + 1 :])
+        sin_beta = math.sin(lay.lay_angle)
+        t_tilde = float(t0[i]) + outer_term / sin_beta
+        lam = self.mu * sin_beta
+        s_i, _ = self._layer_constants(i, phi)
+        ear = lay.youngs_modulus * lay.wire_area * lay.lay_radius * math.cos(lay.lay_angle) ** 2
+        sin_psi = np.abs(np.sin(phi))
+        psi = np.arcsin(np.minimum(sin_psi, 1.0))
+        g = np.where(s_i >= 0.0, np.expm1(lam * psi), -np.expm1(-lam * psi))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            kappa_s = np.where(sin_psi > 1e-12, t_tilde * g / (ear * sin_psi), lam * t_tilde / ear)
+        return self._tension_guard(kappa_s, float(t0[i]), s_i)
+
+    def _build_wires(self) -> _Wires:
+        cable = self.cable
+        n_layers = cable.layer_count
+        rows: dict[str, list[FloatArray]] = {key: [] for key in (
+            "layer", "phi", "stick", "gradient", "lever", "t0", "onset", "compliant", "p0",
+            "p_slope", "p_coef", "p_break", "relief", "smear")}
+        w = self._weights
+        for i in range(1, n_layers + 1):
+            lay = cable.layers[i]
+            phi = wire_phases(lay.wire_count, self.options.phase)
+            s_i, g_i = self._layer_constants(i, phi)
+            local = self._local_onsets(i, phi)
+            use_local = self.model == "tc" or self.options.slip_criterion == "local"
+            onset = local[i] if use_local else self._cumulative_onsets(i, phi)
+            coef = np.zeros((phi.size, n_layers))
+            breaks = np.zeros((phi.size, n_layers))
+            for k in range(i + 1, n_layers + 1):
+                coef[:, k - 1] = w[i, k] * self._layer_constants(k, phi)[0]
+                breaks[:, k - 1] = local[k]
+            contact = self.contacts[i - 1]
+            compliant = self.model == "tc" and not contact.line_contact
+            sin_beta = math.sin(lay.lay_angle)
+            ea = lay.youngs_modulus * lay.wire_area
+            d_const = contact.mindlin_constant if compliant else 0.0
+            dphi = contact.contact_angle if compliant else 0.0
+            size = phi.size
+            rows["layer"].append(np.full(size, i, dtype=np.float64))
+            rows["phi"].append(phi)
+            rows["stick"].append(s_i)
+            rows["gradient"].append(g_i)
+            rows["lever"].append(lay.lay_radius * np.sin(phi) * math.cos(lay.lay_angle))
+            rows["t0"].append(np.full(size, self._t0[i]))
+            rows["onset"].append(onset)
+            rows["compliant"].append(np.full(size, compliant, dtype=np.float64))
+            rows["p0"].append(np.full(size, float(w[i] @ self._t0)))
+            rows["p_slope"].append(w[i, i] * s_i)
+            rows["p_coef"].append(coef)
+            rows["p_break"].append(breaks)
+            rows["relief"].append(np.full(size, ea * sin_beta * d_const / lay.lay_radius))
+            rows["smear"].append(np.full(size, ea * sin_beta * dphi * d_const / lay.lay_radius))
+        cat = {key: np.concatenate(val, axis=0) for key, val in rows.items()}
+        return _Wires(
+            layer=cat["layer"].astype(int), phi=cat["phi"], stick=cat["stick"],
+            gradient=cat["gradient"], lever=cat["lever"], initial_tension=cat["t0"],
+            onset=cat["onset"], compliant=cat["compliant"].astype(bool), p0=cat["p0"],
+            p_slope=cat["p_slope"], p_coef=cat["p_coef"], p_break=cat["p_break"],
+            relief=cat["relief"], smear=cat["smear"],
+        )
+
+    # ----------------------------------------------------------------- queries
+    @property
+    def first_slip_curvature(self) -> float:
+        """Smallest gross-slip onset curvature of any wire [1/m]."""
+        return float(np.min(self.wires.onset))
+
+    def layer_first_slip(self) -> list[float]:
+        """First gross-slip onset curvature of each helical layer 1 ... N [1/m]."""
+        wires = self.wires
+        return [float(np.min(wires.onset[wires.layer == i])) for i in range(1, self.cable.layer_count + 1)]
+
+    def increments(self, kappa: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """Wire tension increments Delta T and their derivatives dDelta T/dkappa.
+
+        Args:
+            kappa: Curvatures >= 0, shape (K,) [1/m].
+
+        Returns:
+            (Delta T [N], dDelta T/dkappa [N m]), each of shape (wires, K).
+        """
+        wr = self.wires
+        k = np.asarray(kappa, dtype=np.float64)[None, :]
+        onset = wr.onset[:, None]
+        stuck = k < onset
+        k_eff = np.minimum(k, onset)
+        stick = wr.stick[:, None]
+        delta = stick * k_eff
+        slope = np.where(stuck, stick, 0.0)
+        comp = wr.compliant
+        if self.model == "tc" and comp.any():
+            d_tc, s_tc = self._compliant_increments(comp, k_eff, stuck[comp])
+            delta[comp] = d_tc
+            slope[comp] = s_tc
+        return delta, slope
+
+    def _compliant_increments(
+        self, comp: np.ndarray, k_eff: FloatArray, stuck: np.ndarray
+    ) -> tuple[FloatArray, FloatArray]:
+        """TC tension increments of the compliant wires (Eqs. (14)–(18)) [N], [N m]."""
+        wr = self.wires
+        mu = self.mu
+        ke = k_eff[comp]
+        stick = wr.stick[comp, None]
+        grad = wr.gradient[comp, None]
+        coef = wr.p_coef[comp][:, :, None]
+        brk = wr.p_break[comp][:, :, None]
+        kk = ke[:, None, :]
+        p = wr.p0[comp, None] + wr.p_slope[comp, None] * ke + np.sum(coef * np.minimum(kk, brk), axis=1)
+        dp = wr.p_slope[comp, None] + np.sum(np.where(kk < brk, coef, 0.0), axis=1)
+        mu_p = mu * p
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x = np.where(mu_p > 0.0, grad * ke / mu_p, 1.0)
+            x = np.where(ke > 0.0, np.clip(x, 0.0, 1.0), 0.0)
+            rest = np.maximum(1.0 - x, _TINY)
+            kp_over_p = np.where(p > 0.0, ke * dp / p, 0.0)
+        used = 1.0 - rest ** (2.0 / 3.0)  # 1 - (1 - Q/(mu P))^(2/3)
+        if self.options.tc_reading == "paper":
+            sign = np.sign(stick)
+            relief = wr.relief[comp, None]
+            delta = sign * (np.abs(stick) * ke - relief * mu_p * used)
+            d_relief = relief * (mu * dp * used + (2.0 / 3.0) * rest ** (-1.0 / 3.0) * grad * (1.0 - kp_over_p))
+            slope = np.where(stuck, sign * (np.abs(stick) - d_relief), 0.0)
+            return delta, slope
+        smear = wr.smear[comp, None]
+        small = x < _SERIES_X
+        with np.errstate(divide="ignore", invalid="ignore"):
+            h = np.where(small, 2.0 / 3.0 + x / 9.0 + 4.0 * x * x / 81.0, used / x)
+            dh = np.where(
+                small,
+                1.0 / 9.0 + 8.0 * x / 81.0,
+                ((2.0 / 3.0) * x * rest ** (-1.0 / 3.0) - used) / (x * x),
+            )
+            dx = np.where(mu_p > 0.0, grad / mu_p * (1.0 - kp_over_p), 0.0)
+        denom = 1.0 + smear * h
+        delta = stick * ke / denom
+        slope = np.where(stuck, stick / denom - stick * ke * smear * dh * dx / denom**2, 0.0)
+        return delta, slope
+
+    def evaluate(self, kappa: FloatArray) -> SectionResult:
+        """M(kappa), tangent, secant and slipped fraction on a grid of curvatures.
+
+        Args:
+            kappa: Curvatures, shape (K,) [1/m]; negative values use the odd extension.
+        """
+        kappa = np.asarray(kappa, dtype=np.float64)
+        sign = np.where(kappa < 0.0, -1.0, 1.0)
+        mag = np.abs(kappa)
+        delta, slope = self.increments(mag)
+        lever = self.wires.lever
+        moment = self.ei_min * mag + lever @ delta
+        tangent = self.ei_min + lever @ slope
+        with np.errstate(divide="ignore", invalid="ignore"):
+            secant = np.where(mag > 0.0, moment / np.where(mag > 0.0, mag, 1.0), tangent)
+        slipped = np.mean(mag[None, :] >= self.wires.onset[:, None], axis=0)
+        return SectionResult(mag * sign, moment * sign, tangent, secant, slipped.astype(np.float64))
+
+    def initial_stiffness(self) -> float:
+        """EI at kappa -> 0, the linearised tangent (= secant) [N m^2]."""
+        return float(self.evaluate(np.zeros(1)).ei_tangent[0])
+
+
+def log_grid(kappa_min: float, kappa_max: float, points: int) -> FloatArray:
+    """Log-spaced curvature grid from kappa_min to kappa_max inclusive [1/m]."""
+    return np.asarray(np.geomspace(kappa_min, kappa_max, points), dtype=np.float64)

@@ -1,0 +1,181 @@
+"""Library functions behind the commands: each returns a :class:`Table` (no I/O).
+
+Column names carry their units (``curvature_1_per_m``, ``ei_tangent_n_m2``); the first
+four columns of every table are the key columns ``model, tension_n, tension_rts, mu``.
+Column sets are documented in docs/cli.md and changes are recorded in CHANGELOG.md.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from cablebend.cases import Case
+from cablebend.errors import AnalysisError, InputError
+from cablebend.geometry import Cable
+from cablebend.section import ModelOptions, SectionLaw, log_grid
+
+KEY_COLUMNS = ("model", "tension_n", "tension_rts", "mu")
+
+EI_COLUMNS = KEY_COLUMNS + (
+    "curvature_1_per_m",
+    "moment_n_m",
+    "ei_tangent_n_m2",
+    "ei_secant_n_m2",
+    "ei_min_n_m2",
+    "ei_max_n_m2",
+    "ei_tangent_over_ei_max",
+    "ei_secant_over_ei_max",
+    "slipped_wire_fraction",
+)
+
+SHOW_COLUMNS = KEY_COLUMNS + (
+    "layer",
+    "wire_count",
+    "wire_diameter_mm",
+    "material",
+    "lay_angle_deg",
+    "lay_radius_mm",
+    "lay_length_mm",
+    "initial_tension_n",
+    "pressure_n_per_rad",
+    "contact",
+    "contacts_per_lay_length",
+    "contact_force_n",
+    "axis_ratio_b_over_a",
+    "semi_axis_a_mm",
+    "semi_axis_b_mm",
+    "hertz_pressure_mpa",
+    "bearing_yield_mpa",
+    "yielded",
+    "eta",
+    "first_slip_curvature_1_per_m",
+    "ei_min_n_m2",
+    "ei_max_n_m2",
+    "ei_initial_n_m2",
+)
+
+#: Defaults of the ``ei`` curvature grid [1/m] and its size (log-spaced).
+KAPPA_MIN = 1e-5
+KAPPA_MAX = 0.3
+POINTS = 121
+
+
+@dataclass
+class Table:
+    """Named columns of equal length, in order."""
+
+    columns: Sequence[str]
+    data: dict[str, list[object]] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        for name in self.columns:
+            self.data.setdefault(name, [])
+
+    def extend(self, **values: object) -> None:
+        """Append a block: scalars are repeated to the length of the array values."""
+        arrays = [v for v in values.values() if isinstance(v, np.ndarray)]
+        length = len(arrays[0]) if arrays else 1
+        for name in self.columns:
+            value = values[name]
+            if isinstance(value, np.ndarray):
+                self.data[name].extend(value.tolist())
+            else:
+                self.data[name].extend([value] * length)
+
+    @property
+    def rows(self) -> int:
+        """Number of rows."""
+        return len(self.data[self.columns[0]]) if self.columns else 0
+
+
+def curvature_grid(kappa_min: float = KAPPA_MIN, kappa_max: float = KAPPA_MAX, points: int = POINTS) -> np.ndarray:
+    """Validated log-spaced grid [1/m]; raises InputError naming the bad option."""
+    if not (kappa_min > 0.0 and math.isfinite(kappa_min)):
+        raise InputError(f"--kappa-min = {kappa_min!r}: outside the allowed range (0, inf) 1/m")
+    if not (kappa_max > kappa_min and math.isfinite(kappa_max)):
+        raise InputError(f"--kappa-max = {kappa_max!r}: must be finite and greater than --kappa-min = {kappa_min!r}")
+    if points < 2:
+        raise InputError(f"--points = {points!r}: outside the allowed range [2, inf)")
+    return log_grid(kappa_min, kappa_max, points)
+
+
+def _law(cable: Cable, case: Case, options: ModelOptions) -> SectionLaw:
+    return SectionLaw(cable, case.tension, case.mu, case.model, options)
+
+
+def _keys(case: Case) -> dict[str, object]:
+    return {"model": case.model, "tension_n": case.tension, "tension_rts": case.tension_rts, "mu": case.mu}
+
+
+def ei_table(cable: Cable, cases: Sequence[Case], kappa: np.ndarray, options: ModelOptions) -> Table:
+    """M(kappa), tangent and secant EI for every case on the grid ``kappa``.
+
+    Raises:
+        AnalysisError: if any value is not finite (never written as a plausible CSV).
+    """
+    table = Table(EI_COLUMNS)
+    for case in cases:
+        law = _law(cable, case, options)
+        res = law.evaluate(kappa)
+        for name, values in (("moment", res.moment), ("tangent", res.ei_tangent), ("secant", res.ei_secant)):
+            bad = ~np.isfinite(values)
+            if bad.any():
+                raise AnalysisError(
+                    f"{case.model} at {case.tension:g} N, mu = {case.mu:g}: non-finite {name} at curvature "
+                    f"{float(kappa[bad][0]):g} 1/m; narrow --kappa-min/--kappa-max or report the conductor file"
+                )
+        table.extend(
+            **_keys(case),
+            curvature_1_per_m=res.curvature,
+            moment_n_m=res.moment,
+            ei_tangent_n_m2=res.ei_tangent,
+            ei_secant_n_m2=res.ei_secant,
+            ei_min_n_m2=law.ei_min,
+            ei_max_n_m2=law.ei_max,
+            ei_tangent_over_ei_max=res.ei_tangent / law.ei_max,
+            ei_secant_over_ei_max=res.ei_secant / law.ei_max,
+            slipped_wire_fraction=res.slipped_fraction,
+        )
+    return table
+
+
+def show_table(cable: Cable, cases: Sequence[Case], options: ModelOptions) -> Table:
+    """Derived per-layer quantities (contact state, first slip, EI bounds) per case."""
+    table = Table(SHOW_COLUMNS)
+    for case in cases:
+        law = _law(cable, case, options)
+        first_slip = law.layer_first_slip()
+        initial = law.initial_stiffness()
+        for contact in law.contacts:
+            lay = cable.layers[contact.layer]
+            table.extend(
+                **_keys(case),
+                layer=contact.layer,
+                wire_count=lay.wire_count,
+                wire_diameter_mm=lay.wire_diameter * 1e3,
+                material=lay.material,
+                lay_angle_deg=math.degrees(lay.lay_angle),
+                lay_radius_mm=lay.lay_radius * 1e3,
+                lay_length_mm=lay.lay_length * 1e3,
+                initial_tension_n=contact.initial_tension,
+                pressure_n_per_rad=contact.pressure_per_radian,
+                contact="line" if contact.line_contact else "point",
+                contacts_per_lay_length=contact.contacts_per_lay_length,
+                contact_force_n=contact.contact_force,
+                axis_ratio_b_over_a=contact.axis_ratio,
+                semi_axis_a_mm=contact.semi_axis_a * 1e3,
+                semi_axis_b_mm=contact.semi_axis_b * 1e3,
+                hertz_pressure_mpa=contact.hertz_pressure / 1e6,
+                bearing_yield_mpa=contact.bearing_yield / 1e6,
+                yielded=contact.yielded,
+                eta=contact.eta,
+                first_slip_curvature_1_per_m=first_slip[contact.layer - 1],
+                ei_min_n_m2=law.ei_min,
+                ei_max_n_m2=law.ei_max,
+                ei_initial_n_m2=initial,
+            )
+    return table
