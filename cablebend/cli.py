@@ -70,8 +70,13 @@ def _choice(option: str, value: str, allowed: tuple[str, ...]) -> str:
 
 
 def model_options(
-    slip_criterion: str, tc_reading: str, pressure_form: str, ellipticity: str, mindlin: str,
-    bearing_yield: bool, phase_deg: float | None,
+    slip_criterion: str,
+    tc_reading: str,
+    pressure_form: str,
+    ellipticity: str,
+    mindlin: str,
+    bearing_yield: bool,
+    phase_deg: float | None,
 ) -> ModelOptions:
     """Validated :class:`ModelOptions` from the shared command-line options."""
     from cablebend.contact import PRESSURE_FORMS
@@ -168,12 +173,17 @@ def ei(
 
         desc = load_conductor(conductor)
         cases = cases_for(desc, model, tension, mu)
-        options = model_options(slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg)
+        options = model_options(
+            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg
+        )
         grid = curvature_grid(kappa_min, kappa_max, points)
         table = ei_table(desc.to_cable(), cases, grid, options)
         write_table(table, output, sys.stdout)
-        _say(quiet, f"cablebend ei: {desc.name}, {len(cases)} case(s) x {points} curvatures, "
-             f"{table.rows} rows in {time.perf_counter() - start:.2f} s")
+        _say(
+            quiet,
+            f"cablebend ei: {desc.name}, {len(cases)} case(s) x {points} curvatures, "
+            f"{table.rows} rows in {time.perf_counter() - start:.2f} s",
+        )
 
     _run(body)
 
@@ -206,12 +216,17 @@ def show(
 
         desc = load_conductor(conductor)
         cases = cases_for(desc, model, tension, mu)
-        options = model_options(slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg)
+        options = model_options(
+            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg
+        )
         table = show_table(desc.to_cable(), cases, options)
         write_table(table, output, sys.stdout)
         first = table.data
-        _say(quiet, f"cablebend show: {desc.name}: EI_min = {first['ei_min_n_m2'][0]:.6g} N m2, "
-             f"EI_max = {first['ei_max_n_m2'][0]:.6g} N m2")
+        _say(
+            quiet,
+            f"cablebend show: {desc.name}: EI_min = {first['ei_min_n_m2'][0]:.6g} N m2, "
+            f"EI_max = {first['ei_max_n_m2'][0]:.6g} N m2",
+        )
 
     _run(body)
 
@@ -229,7 +244,7 @@ def conductors() -> None:
         print("name,rated_tensile_strength_kn,friction_coefficient,description")
         for name in shipped_names():
             desc = load_conductor(name)
-            print(f"{desc.name},{desc.rated_tensile_strength_kn!r},{desc.friction_coefficient!r},\"{desc.description}\"")
+            print(f'{desc.name},{desc.rated_tensile_strength_kn!r},{desc.friction_coefficient!r},"{desc.description}"')
 
     _run(body)
 
@@ -250,7 +265,10 @@ def validate(
 
         desc = read_conductor(file)
         cable = desc.to_cable()
-        _say(quiet, f"{file}: valid: {desc.name}, {cable.wire_total} wires in {cable.layer_count} layers, "
-             f"EI_min = {ei_min(cable):.6g} N m2, EI_max = {ei_max(cable):.6g} N m2")
+        _say(
+            quiet,
+            f"{file}: valid: {desc.name}, {cable.wire_total} wires in {cable.layer_count} layers, "
+            f"EI_min = {ei_min(cable):.6g} N m2, EI_max = {ei_max(cable):.6g} N m2",
+        )
 
     _run(body)

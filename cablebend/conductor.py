@@ -138,7 +138,9 @@ class Conductor(BaseModel):
         touching = touching_lay_radii(diameters)
         radii = [0.0]
         for i, lay in enumerate(self.layers, start=1):
-            radii.append(lay.lay_radius_mm * 1e-3 if lay.lay_radius_mm is not None else radii[-1] + touching[i] - touching[i - 1])
+            radii.append(
+                lay.lay_radius_mm * 1e-3 if lay.lay_radius_mm is not None else radii[-1] + touching[i] - touching[i - 1]
+            )
         return radii
 
     def lay_angles_rad(self) -> list[float]:
@@ -165,16 +167,36 @@ class Conductor(BaseModel):
         radii = self.lay_radii_m()
         angles = self.lay_angles_rad()
         core = self.core
-        layers = [Layer(1, core.wire_diameter_mm * 1e-3, core.youngs_modulus_gpa * 1e9, core.poisson_ratio, 0.0, 0.0, core.material)]
+        layers = [
+            Layer(
+                1,
+                core.wire_diameter_mm * 1e-3,
+                core.youngs_modulus_gpa * 1e9,
+                core.poisson_ratio,
+                0.0,
+                0.0,
+                core.material,
+            )
+        ]
         for i, lay in enumerate(self.layers, start=1):
             layers.append(
                 Layer(
-                    lay.wire_count, lay.wire_diameter_mm * 1e-3, lay.youngs_modulus_gpa * 1e9, lay.poisson_ratio,
-                    angles[i], radii[i], lay.material, lay.lay_direction,
+                    lay.wire_count,
+                    lay.wire_diameter_mm * 1e-3,
+                    lay.youngs_modulus_gpa * 1e9,
+                    lay.poisson_ratio,
+                    angles[i],
+                    radii[i],
+                    lay.material,
+                    lay.lay_direction,
                 )
             )
-        pairs = [math.nan] + [self.bearing_yield_pa(layers[i].material, layers[i - 1].material) for i in range(1, len(layers))]
-        return Cable(self.name, tuple(layers), self.rated_tensile_strength_kn * 1e3, self.friction_coefficient, tuple(pairs))
+        pairs = [math.nan] + [
+            self.bearing_yield_pa(layers[i].material, layers[i - 1].material) for i in range(1, len(layers))
+        ]
+        return Cable(
+            self.name, tuple(layers), self.rated_tensile_strength_kn * 1e3, self.friction_coefficient, tuple(pairs)
+        )
 
 
 def check_construction(conductor: Conductor) -> None:

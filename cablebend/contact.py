@@ -42,12 +42,9 @@ def initial_tensions(cable: Cable, tension: float) -> np.ndarray:
     Returns:
         Array of T_0i for i = 0 ... N [N].
     """
-    axial = np.array(
-        [lay.youngs_modulus * lay.wire_area * math.cos(lay.lay_angle) ** 2 for lay in cable.layers]
-    )
+    axial = np.array([lay.youngs_modulus * lay.wire_area * math.cos(lay.lay_angle) ** 2 for lay in cable.layers])
     total = sum(
-        lay.wire_count * lay.youngs_modulus * lay.wire_area * math.cos(lay.lay_angle) ** 3
-        for lay in cable.layers
+        lay.wire_count * lay.youngs_modulus * lay.wire_area * math.cos(lay.lay_angle) ** 3 for lay in cable.layers
     )
     return np.asarray(axial * tension / total, dtype=np.float64)
 
@@ -94,8 +91,7 @@ def contacts_per_lay_length(outer: Layer, inner: Layer) -> float:
     helical line contact.
     """
     return inner.wire_count * (
-        outer.lay_radius * math.tan(inner.lay_angle) / (inner.lay_radius * math.tan(outer.lay_angle))
-        + 1.0
+        outer.lay_radius * math.tan(inner.lay_angle) / (inner.lay_radius * math.tan(outer.lay_angle)) + 1.0
     )
 
 
@@ -107,7 +103,7 @@ def relative_curvatures(outer: Layer, inner: Layer) -> tuple[float, float]:
     side, 1/R'_{i-1} = +sin^2(beta_{i-1})/R_{i-1}; across, 1/R'' = 1/r = 2/d for both.
     Crossing angle psi = beta_i + beta_{i-1} for reversed lay (notes/physics.md §4).
     """
-    k1a = -math.sin(outer.lay_angle) ** 2 / outer.lay_radius
+    k1a = -(math.sin(outer.lay_angle) ** 2) / outer.lay_radius
     k1b = 2.0 / outer.wire_diameter
     k2a = math.sin(inner.lay_angle) ** 2 / inner.lay_radius
     k2b = 2.0 / inner.wire_diameter
@@ -160,9 +156,7 @@ def hertz_major_semi_axis(force: float, a_cp: float, b_cp: float, e_star: float,
         ratio: Axis ratio b/a [-].
     """
     _, ee = _complete_elliptic(ratio)
-    return float(
-        (3.0 * ee * force / (2.0 * math.pi * e_star * ratio**2 * (a_cp + b_cp))) ** (1.0 / 3.0)
-    )
+    return float((3.0 * ee * force / (2.0 * math.pi * e_star * ratio**2 * (a_cp + b_cp))) ** (1.0 / 3.0))
 
 
 def mindlin_eta(ratio: float, poisson: float, angle: float) -> float:
@@ -268,8 +262,24 @@ def contact_analysis(
         if i == 1:
             result.append(
                 LayerContact(
-                    i, float(t0[i]), float(pressure[i]), True, nan, nan, nan, nan, nan, nan,
-                    nan, nan, nan, r_cy, False, nan, nan, nan,
+                    i,
+                    float(t0[i]),
+                    float(pressure[i]),
+                    True,
+                    nan,
+                    nan,
+                    nan,
+                    nan,
+                    nan,
+                    nan,
+                    nan,
+                    nan,
+                    nan,
+                    r_cy,
+                    False,
+                    nan,
+                    nan,
+                    nan,
                 )
             )
             continue
@@ -296,9 +306,24 @@ def contact_analysis(
         d_const = 3.0 * flexibility / (16.0 * a)
         result.append(
             LayerContact(
-                i, float(t0[i]), float(pressure[i]), False, npc, dphi, force, a_cp, b_cp,
-                ratio, a, a * ratio, hertz_pressure, r_cy, yielded, eta,
-                2.0 * d_const / 3.0, d_const,
+                i,
+                float(t0[i]),
+                float(pressure[i]),
+                False,
+                npc,
+                dphi,
+                force,
+                a_cp,
+                b_cp,
+                ratio,
+                a,
+                a * ratio,
+                hertz_pressure,
+                r_cy,
+                yielded,
+                eta,
+                2.0 * d_const / 3.0,
+                d_const,
             )
         )
     return tuple(result)

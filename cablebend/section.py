@@ -219,7 +219,11 @@ class SectionLaw:
         self.ei_max = ei_max(cable)
         opts = self.options
         self.contacts: tuple[LayerContact, ...] = contact_analysis(
-            cable, self.tension, opts.pressure_form, opts.ellipticity, opts.mindlin,
+            cable,
+            self.tension,
+            opts.pressure_form,
+            opts.ellipticity,
+            opts.mindlin,
             opts.bearing_yield,
         )
         self._t0 = initial_tensions(cable, self.tension)
@@ -246,8 +250,11 @@ class SectionLaw:
         for k in range(n_layers, i - 1, -1):
             s_k, g_k = self._layer_constants(k, phi)
             outer = list(range(k + 1, n_layers + 1))
-            coef = np.stack([w[k, m] * self._layer_constants(m, phi)[0] for m in outer], axis=1) \
-                if outer else np.zeros((phi.size, 0))
+            coef = (
+                np.stack([w[k, m] * self._layer_constants(m, phi)[0] for m in outer], axis=1)
+                if outer
+                else np.zeros((phi.size, 0))
+            )
             breaks = np.stack([onsets[m] for m in outer], axis=1) if outer else np.zeros((phi.size, 0))
             p0 = float(w[k] @ t0)
             kappa_s = _first_crossing(g_k, self.mu, p0, w[k, k] * s_k, coef, breaks)
@@ -282,9 +289,25 @@ class SectionLaw:
     def _build_wires(self) -> _Wires:
         cable = self.cable
         n_layers = cable.layer_count
-        rows: dict[str, list[FloatArray]] = {key: [] for key in (
-            "layer", "phi", "stick", "gradient", "lever", "t0", "onset", "compliant", "p0",
-            "p_slope", "p_coef", "p_break", "relief", "smear")}
+        rows: dict[str, list[FloatArray]] = {
+            key: []
+            for key in (
+                "layer",
+                "phi",
+                "stick",
+                "gradient",
+                "lever",
+                "t0",
+                "onset",
+                "compliant",
+                "p0",
+                "p_slope",
+                "p_coef",
+                "p_break",
+                "relief",
+                "smear",
+            )
+        }
         w = self._weights
         for i in range(1, n_layers + 1):
             lay = cable.layers[i]
@@ -321,11 +344,20 @@ class SectionLaw:
             rows["smear"].append(np.full(size, ea * sin_beta * dphi * d_const / lay.lay_radius))
         cat = {key: np.concatenate(val, axis=0) for key, val in rows.items()}
         return _Wires(
-            layer=cat["layer"].astype(int), phi=cat["phi"], stick=cat["stick"],
-            gradient=cat["gradient"], lever=cat["lever"], initial_tension=cat["t0"],
-            onset=cat["onset"], compliant=cat["compliant"].astype(bool), p0=cat["p0"],
-            p_slope=cat["p_slope"], p_coef=cat["p_coef"], p_break=cat["p_break"],
-            relief=cat["relief"], smear=cat["smear"],
+            layer=cat["layer"].astype(int),
+            phi=cat["phi"],
+            stick=cat["stick"],
+            gradient=cat["gradient"],
+            lever=cat["lever"],
+            initial_tension=cat["t0"],
+            onset=cat["onset"],
+            compliant=cat["compliant"].astype(bool),
+            p0=cat["p0"],
+            p_slope=cat["p_slope"],
+            p_coef=cat["p_coef"],
+            p_break=cat["p_break"],
+            relief=cat["relief"],
+            smear=cat["smear"],
         )
 
     # ----------------------------------------------------------------- queries

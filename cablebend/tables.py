@@ -20,7 +20,8 @@ from cablebend.section import ModelOptions, SectionLaw, log_grid
 
 KEY_COLUMNS = ("model", "tension_n", "tension_rts", "mu")
 
-EI_COLUMNS = KEY_COLUMNS + (
+EI_COLUMNS = (
+    *KEY_COLUMNS,
     "curvature_1_per_m",
     "moment_n_m",
     "ei_tangent_n_m2",
@@ -32,7 +33,8 @@ EI_COLUMNS = KEY_COLUMNS + (
     "slipped_wire_fraction",
 )
 
-SHOW_COLUMNS = KEY_COLUMNS + (
+SHOW_COLUMNS = (
+    *KEY_COLUMNS,
     "layer",
     "wire_count",
     "wire_diameter_mm",

@@ -1,0 +1,161 @@
+"""Contact mechanics at rest: Eqs. (1)–(10), bearing yield, Mindlin eta (notes §3–4, §6)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy import integrate
+from support import shipped_cable
+
+from cablebend.contact import (
+    axis_ratio,
+    contact_analysis,
+    contacts_per_lay_length,
+    hertz_major_semi_axis,
+    initial_tensions,
+    mindlin_eta,
+    pressure_weights,
+    relative_curvatures,
+)
+from cablebend.geometry import Cable
+
+#: Same quantity computed two ways in floating point.
+ROUNDING_RTOL = 1e-12
+#: Adaptive quadrature of a smooth 1-D integrand (scipy.integrate.quad, epsrel 1e-11).
+QUADRATURE_RTOL = 1e-8
+#: Paper tensions of notes §9 (fractions of RTS) at which every contact yields.
+PAPER_TENSIONS = {"cardinal": (0.13, 0.26, 0.40), "petunia": (0.18, 0.28), "s32": (0.17, 0.34)}
+
+
+def test_initial_tensions_carry_the_cable_tension(cable: Cable) -> None:
+    """Eq. (1): the axial components of all wire tensions add up to H."""
+    tension = 40e3
+    t0 = initial_tensions(cable, tension)
+    axial = sum(lay.wire_count * t * math.cos(lay.lay_angle) for lay, t in zip(cable.layers, t0, strict=True))
+    assert axial == pytest.approx(tension, rel=ROUNDING_RTOL)
+
+
+def test_initial_tensions_give_equal_axial_strain(cable: Cable) -> None:
+    """Eq. (1) is the equal-strain split: T_0i / (E_i A_i cos^2 beta_i) is the same in every layer."""
+    t0 = initial_tensions(cable, 40e3)
+    strain = [
+        t / (lay.youngs_modulus * lay.wire_area * math.cos(lay.lay_angle) ** 2)
+        for lay, t in zip(cable.layers, t0, strict=True)
+    ]
+    assert np.allclose(strain, strain[0], rtol=ROUNDING_RTOL, atol=0.0)
+
+
+def test_pressure_forms_differ_by_sin_beta_and_factor_two() -> None:
+    cable = shipped_cable("cardinal")
+    balance = pressure_weights(cable, "balance")
+    slip = pressure_weights(cable, "slip")
+    literal = pressure_weights(cable, "literal")
+    assert np.allclose(np.diag(balance), np.diag(slip), rtol=ROUNDING_RTOL)
+    upper = np.triu_indices(5, 1)
+    sin_k = np.array([math.sin(lay.lay_angle) for lay in cable.layers])
+    cols = upper[1]
+    assert np.allclose(slip[upper], 2.0 * balance[upper], rtol=ROUNDING_RTOL)
+    assert np.allclose(slip[upper][1:], (literal[upper] * sin_k[cols])[1:], rtol=ROUNDING_RTOL)
+
+
+def test_contact_count_eq4_cardinal_layer_2() -> None:
+    cable = shipped_cable("cardinal")
+    outer, inner = cable.layers[2], cable.layers[1]
+    expected = 6 * (6.67 * math.tan(math.radians(6.06)) / (3.34 * math.tan(math.radians(11.99))) + 1.0)
+    assert contacts_per_lay_length(outer, inner) == pytest.approx(expected, rel=1e-9)
+
+
+def test_hertz_semi_axis_reduces_to_circle() -> None:
+    """Eq. (7) with b/a = 1: a^3 = 3 P R_e / (4 E*) (Hertz, spheres; Johnson eq. 4.22)."""
+    r_e = 0.01
+    force, e_star = 100.0, 100e9
+    a = hertz_major_semi_axis(force, 0.5 / r_e, 0.5 / r_e, e_star, 1.0)
+    assert a**3 == pytest.approx(3.0 * force * r_e / (4.0 * e_star), rel=ROUNDING_RTOL)
+
+
+def test_crossed_equal_cylinders_at_right_angle_give_a_circle() -> None:
+    """Eqs. (9)–(10): two straight cylinders of radius r crossed at 90° have A = B = 1/(2r)."""
+    r = 0.002
+    a_cp, b_cp = 0.5 / r, 0.5 / r
+    # Two straight cylinders, principal curvatures 0 and 1/r, crossing at 90 deg.
+    u = 0.5 * (0 + 1 / r + 0 + 1 / r)
+    v = 0.5 * math.sqrt((1 / r) ** 2 + (1 / r) ** 2 + 2 * (1 / r) ** 2 * math.cos(math.pi))
+    assert (0.5 * (u - v), 0.5 * (u + v)) == pytest.approx((a_cp, b_cp), rel=ROUNDING_RTOL)
+
+
+def test_exact_axis_ratio_solves_hertz_relation() -> None:
+    """Johnson §4.2: B/A = ((a/b)^2 E(m) - K(m)) / (K(m) - E(m)), m = 1 - (b/a)^2."""
+    from scipy import special
+
+    for a_cp, b_cp in [(2.0, 100.0), (8.0, 100.0), (50.0, 100.0)]:
+        exact = axis_ratio(a_cp, b_cp, "exact")
+        m = 1.0 - exact**2
+        kk, ee = special.ellipk(m), special.ellipe(m)
+        assert ((ee / exact**2 - kk) / (kk - ee)) == pytest.approx(b_cp / a_cp, rel=1e-9)
+
+
+@pytest.mark.parametrize("name", ["cardinal", "petunia", "s32"])
+def test_eq8_underestimates_axis_ratio_of_shipped_contacts(name: str) -> None:
+    """Notes §4 says 4–10 %; measured here 4.4–11.5 % (Cardinal layer 2: A/B = 0.023)."""
+    cable = shipped_cable(name)
+    for i in range(2, len(cable.layers)):
+        a_cp, b_cp = relative_curvatures(cable.layers[i], cable.layers[i - 1])
+        shortfall = axis_ratio(a_cp, b_cp, "exact") / axis_ratio(a_cp, b_cp, "approx") - 1.0
+        assert 0.04 < shortfall < 0.12
+
+
+def cerruti_eta(ratio: float, nu: float, along_major: bool) -> float:
+    """Mindlin eta by quadrature of the Cerruti displacement at the ellipse centre [-].
+
+    Traction q = Q / (2 pi a b) (1 - x^2/a^2 - y^2/b^2)^(-1/2) (full stick); the surface
+    displacement along the force is (1/(2 pi G)) ∫∫ q [(1 - nu)/rho + nu x_f^2/rho^3] dA
+    (Johnson, Contact Mechanics §3.2). In polar form the radial integral is closed,
+    leaving one integral over the direction theta. eta = u 8 G a / ((2 - nu) Q).
+    """
+    a, b = 1.0, ratio
+
+    def integrand(theta: float) -> float:
+        s = math.cos(theta) ** 2 / a**2 + math.sin(theta) ** 2 / b**2
+        direction = math.cos(theta) ** 2 if along_major else math.sin(theta) ** 2
+        return (0.5 * math.pi / math.sqrt(s)) * ((1.0 - nu) + nu * direction)
+
+    value, _ = integrate.quad(integrand, 0.0, 2.0 * math.pi, epsrel=1e-11, limit=400)
+    u = value / (2.0 * math.pi * a * b) / (2.0 * math.pi)  # Q = G = 1
+    return u * 8.0 * a / (2.0 - nu)
+
+
+@pytest.mark.parametrize("ratio", [1.0, 0.999, 0.5, 0.13, 0.08, 0.01])
+@pytest.mark.parametrize("nu", [0.3, 0.33])
+def test_mindlin_eta_against_cerruti_quadrature(ratio: float, nu: float) -> None:
+    assert mindlin_eta(ratio, nu, 0.0) == pytest.approx(cerruti_eta(ratio, nu, True), rel=QUADRATURE_RTOL)
+    assert mindlin_eta(ratio, nu, 0.5 * math.pi) == pytest.approx(cerruti_eta(ratio, nu, False), rel=QUADRATURE_RTOL)
+
+
+@pytest.mark.parametrize("name", sorted(PAPER_TENSIONS))
+def test_every_contact_yields_at_the_paper_tensions(name: str) -> None:
+    """Notes §4 [checked]: all point contacts of the three cables exceed R_cY."""
+    cable = shipped_cable(name)
+    for fraction in PAPER_TENSIONS[name]:
+        for contact in contact_analysis(cable, fraction * cable.rated_tensile_strength)[1:]:
+            assert contact.yielded
+            mean = contact.contact_force / (math.pi * contact.semi_axis_a * contact.semi_axis_b)
+            assert mean == pytest.approx(contact.bearing_yield, rel=ROUNDING_RTOL)
+
+
+def test_contact_curvatures_cardinal_layer_2() -> None:
+    """Notes §4: A/B of the Cardinal contacts lies in 0.02–0.08."""
+    cable = shipped_cable("cardinal")
+    for i in (2, 3, 4):
+        a_cp, b_cp = relative_curvatures(cable.layers[i], cable.layers[i - 1])
+        assert 0.02 < a_cp / b_cp < 0.08
+
+
+def test_linear_compliance_is_two_thirds_of_mindlin_constant() -> None:
+    """Eq. (15): d(delta u)/dQ at Q = 0 is (2/3) D = (2 - nu) eta / (8 G a)."""
+    cable = shipped_cable("cardinal")
+    for contact in contact_analysis(cable, 39e3)[1:]:
+        lay = cable.layers[contact.layer]
+        expected = (2.0 - lay.poisson_ratio) * contact.eta / (8.0 * lay.shear_modulus * contact.semi_axis_a)
+        assert contact.compliance == pytest.approx(expected, rel=ROUNDING_RTOL)
