@@ -179,6 +179,8 @@ def ei(
         grid = curvature_grid(kappa_min, kappa_max, points)
         table = ei_table(desc.to_cable(), cases, grid, options)
         write_table(table, output, sys.stdout)
+        for note in table.notes:
+            _say(quiet, f"cablebend: {note}")
         _say(
             quiet,
             f"cablebend ei: {desc.name}, {len(cases)} case(s) x {points} curvatures, "

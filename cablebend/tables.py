@@ -72,6 +72,9 @@ class Table:
 
     columns: Sequence[str]
     data: dict[str, list[object]] = field(default_factory=dict)
+    #: Warnings for people (the CLI prints them on stderr): results computed as the model
+    #: defines them but outside its range of validity.
+    notes: list[str] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         for name in self.columns:
@@ -130,6 +133,13 @@ def ei_table(cable: Cable, cases: Sequence[Case], kappa: np.ndarray, options: Mo
                     f"{case.model} at {case.tension:g} N, mu = {case.mu:g}: non-finite {name} at curvature "
                     f"{float(kappa[bad][0]):g} 1/m; narrow --kappa-min/--kappa-max or report the conductor file"
                 )
+        initial = law.initial_stiffness()
+        if case.model == "tc" and initial < law.ei_min:
+            table.notes.append(
+                f"warning: tc at {case.tension_rts:.4g} RTS: initial EI {initial:.6g} N m2 is below EI_min "
+                f"{law.ei_min:.6g} N m2; the TC {options.tc_reading} reading is outside its range at this low "
+                "tension (docs/model.md, 'Low tension'); consider --tc-reading compatible"
+            )
         table.extend(
             **_keys(case),
             curvature_1_per_m=res.curvature,

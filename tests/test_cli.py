@@ -1,0 +1,218 @@
+"""Command line: exit codes, one-line messages, CSV columns and precision, no half-written files."""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+import subprocess
+import sys
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pytest
+import tomli_w
+from typer.testing import CliRunner
+
+from cablebend.cli import app
+from cablebend.conductor import shipped_directory
+from cablebend.section import ModelOptions, SectionLaw
+from cablebend.tables import EI_COLUMNS, KEY_COLUMNS, SHOW_COLUMNS
+
+runner = CliRunner()
+
+
+def run(*args: str) -> tuple[int, str, str]:
+    result = runner.invoke(app, list(args))
+    return result.exit_code, result.stdout, result.stderr
+
+
+def rows(text: str) -> list[dict[str, str]]:
+    return list(csv.DictReader(io.StringIO(text)))
+
+
+def test_ei_default_grid_columns_and_values() -> None:
+    code, out, err = run("ei", "cardinal", "--tension", "0.26")
+    assert code == 0, err
+    table = rows(out)
+    assert list(table[0]) == list(EI_COLUMNS)
+    assert len(table) >= 100
+    kappa = np.array([float(r["curvature_1_per_m"]) for r in table])
+    assert kappa[0] == pytest.approx(1e-5) and kappa[-1] == pytest.approx(0.3)
+    assert {r["model"] for r in table} == {"tc"}
+    assert "cablebend ei: cardinal" in err
+
+
+def test_ei_floats_are_full_precision_round_trip() -> None:
+    """CSV floats are repr(): parsing them gives back the library's values bit for bit."""
+    code, out, _ = run("ei", "petunia", "--tension", "0.18", "--model", "sts", "--points", "7", "--quiet")
+    assert code == 0
+    table = rows(out)
+    from cablebend.conductor import load_conductor
+
+    cable = load_conductor("petunia").to_cable()
+    law = SectionLaw(cable, 0.18 * cable.rated_tensile_strength, 0.5, "sts", ModelOptions())
+    kappa = np.array([float(r["curvature_1_per_m"]) for r in table])
+    res = law.evaluate(kappa)
+    assert [float(r["moment_n_m"]) for r in table] == res.moment.tolist()
+    assert [float(r["ei_tangent_n_m2"]) for r in table] == res.ei_tangent.tolist()
+
+
+def test_ei_sweep_nesting_model_tension_mu() -> None:
+    code, out, _ = run("ei", "cardinal", "--tension", "0.13,0.40", "--mu", "0.5,0.7", "--model", "both", "--points", "3", "-q")
+    assert code == 0
+    table = rows(out)
+    keys = [(r["model"], r["tension_rts"], r["mu"]) for r in table[::3]]
+    assert keys == [
+        ("sts", "0.13", "0.5"), ("sts", "0.13", "0.7"), ("sts", "0.4", "0.5"), ("sts", "0.4", "0.7"),
+        ("tc", "0.13", "0.5"), ("tc", "0.13", "0.7"), ("tc", "0.4", "0.5"), ("tc", "0.4", "0.7"),
+    ]  # fmt: skip
+
+
+@pytest.mark.parametrize(("spec", "newtons"), [("39kN", 39000.0), ("39000N", 39000.0), ("39104", None)])
+def test_tension_absolute_or_fraction(spec: str, newtons: float | None) -> None:
+    code, out, err = run("ei", "cardinal", "--tension", spec, "--points", "2", "-q")
+    if newtons is None:
+        assert code == 2
+        assert "--tension = '39104'" in err and "(0, 1) RTS" in err
+        return
+    assert code == 0
+    first = rows(out)[0]
+    assert float(first["tension_n"]) == newtons
+    assert float(first["tension_rts"]) == pytest.approx(newtons / 150.4e3)
+
+
+def test_quiet_silences_stderr() -> None:
+    code, _, err = run("ei", "cardinal", "--points", "2", "--quiet")
+    assert code == 0
+    assert err == ""
+
+
+BAD_OPTIONS = [
+    (["--tension", "1.0"], "--tension = '1.0' is 1 RTS: outside the allowed range (0, 1) RTS"),
+    (["--tension", "0"], "outside the allowed range (0, 1) RTS"),
+    (["--tension", "-5kN"], "--tension = '-5kN'"),
+    (["--tension", "200kN"], "outside the allowed range (0, 1) RTS"),
+    (["--tension", "abc"], "expected a fraction of RTS"),
+    (["--tension", "0.1,,0.2"], "comma-separated"),
+    (["--mu", "-0.1"], "--mu = '-0.1': outside the allowed range [0, inf)"),
+    (["--mu", "x"], "--mu = 'x': expected a number"),
+    (["--model", "fem"], "--model = 'fem': allowed values are tc, sts, both"),
+    (["--slip-criterion", "global"], "--slip-criterion = 'global': allowed values are local, cumulative"),
+    (["--tc-reading", "x"], "--tc-reading = 'x': allowed values are paper, compatible"),
+    (["--kappa-min", "0"], "--kappa-min = 0.0: outside the allowed range (0, inf) 1/m"),
+    (["--kappa-max", "1e-6"], "--kappa-max = 1e-06: must be finite and greater than --kappa-min"),
+    (["--points", "1"], "--points = 1: outside the allowed range [2, inf)"),
+]
+
+
+@pytest.mark.parametrize(("extra", "message"), BAD_OPTIONS)
+def test_bad_options_exit_2_one_line_no_output_file(tmp_path: Path, extra: list[str], message: str) -> None:
+    target = tmp_path / "out.csv"
+    code, out, err = run("ei", "cardinal", *extra, "-o", str(target))
+    assert code == 2
+    assert out == ""
+    assert message in err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert not target.exists()
+    assert list(tmp_path.iterdir()) == []
+
+
+def bad_file(tmp_path: Path, key: str, value: object) -> Path:
+    data = tomllib.loads((shipped_directory() / "cardinal.toml").read_text(encoding="utf-8"))
+    data["layers"][2][key] = value
+    path = tmp_path / "bad.toml"
+    path.write_text(tomli_w.dumps(data), encoding="utf-8")
+    return path
+
+
+@pytest.mark.parametrize("command", ["ei", "show", "validate"])
+def test_bad_conductor_file_exit_2_for_every_command(tmp_path: Path, command: str) -> None:
+    path = bad_file(tmp_path, "lay_angle_deg", 50.0)
+    code, out, err = run(command, str(path))
+    assert code == 2
+    assert out == ""
+    assert err.strip() == f"cablebend: error: {path}: layers[2].lay_angle_deg = 50.0 is outside the allowed range (0, 45) deg"
+
+
+def test_validate_good_file(tmp_path: Path) -> None:
+    path = tmp_path / "c.toml"
+    path.write_text((shipped_directory() / "cardinal.toml").read_text(encoding="utf-8"), encoding="utf-8")
+    code, out, err = run("validate", str(path))
+    assert code == 0 and out == ""
+    assert "valid: cardinal, 61 wires in 4 layers" in err
+
+
+def test_unknown_conductor_name_exit_2() -> None:
+    code, _, err = run("ei", "drake")
+    assert code == 2
+    assert "CONDUCTOR = 'drake': not a shipped conductor (cardinal, petunia, s32)" in err
+
+
+def test_conductors_lists_shipped() -> None:
+    code, out, _ = run("conductors")
+    assert code == 0
+    assert [r["name"] for r in rows(out)] == ["cardinal", "petunia", "s32"]
+
+
+def test_show_table_columns_and_layers() -> None:
+    code, out, _ = run("show", "cardinal", "--tension", "0.26", "-q")
+    assert code == 0
+    table = rows(out)
+    assert list(table[0]) == list(SHOW_COLUMNS)
+    assert [r["layer"] for r in table] == ["1", "2", "3", "4"]
+    assert table[0]["contact"] == "line" and table[0]["semi_axis_a_mm"] == ""
+    assert all(r["yielded"] == "true" for r in table[1:])
+    assert float(table[0]["ei_max_n_m2"]) == pytest.approx(1800.07, rel=1e-5)
+
+
+def test_every_csv_starts_with_key_columns() -> None:
+    assert tuple(EI_COLUMNS[:4]) == KEY_COLUMNS
+    assert tuple(SHOW_COLUMNS[:4]) == KEY_COLUMNS
+
+
+def test_output_file_written(tmp_path: Path) -> None:
+    target = tmp_path / "ei.csv"
+    code, out, _ = run("ei", "cardinal", "--points", "5", "-o", str(target), "-q")
+    assert code == 0 and out == ""
+    assert len(rows(target.read_text(encoding="utf-8"))) == 5
+
+
+def test_low_tension_paper_reading_warns_on_stderr() -> None:
+    code, out, err = run("ei", "cardinal", "--tension", "0.01", "--points", "3")
+    assert code == 0
+    assert "is below EI_min" in err and "--tc-reading compatible" in err
+    assert len(rows(out)) == 3
+
+
+@pytest.mark.parametrize("command", ["ei", "show", "conductors", "validate"])
+def test_every_command_help_has_an_example(command: str) -> None:
+    code, out, _ = run(command, "--help")
+    assert code == 0
+    assert "Example: cablebend " in out
+
+
+def test_version_and_python_m() -> None:
+    code, out, _ = run("--version")
+    assert code == 0 and out.startswith("cablebend ")
+    done = subprocess.run([sys.executable, "-m", "cablebend", "--version"], capture_output=True, text=True, check=False)
+    assert done.returncode == 0 and done.stdout.startswith("cablebend ")
+
+
+def test_shipped_conductor_resolves_from_any_directory(tmp_path: Path) -> None:
+    """The installed package finds its conductors outside the source tree."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    done = subprocess.run(
+        [sys.executable, "-m", "cablebend", "ei", "cardinal", "--points", "2", "-q"],
+        capture_output=True, text=True, check=False, cwd=tmp_path, env=env,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("model,tension_n,tension_rts,mu,")
+
+
+def test_usage_error_exit_2() -> None:
+    code, _, _ = run("ei")
+    assert code == 2
+    code, _, _ = run("ei", "cardinal", "--no-such-option")
+    assert code == 2
