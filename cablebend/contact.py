@@ -12,7 +12,6 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-from scipy import special
 
 from cablebend.geometry import Cable, Layer
 
@@ -115,10 +114,31 @@ def relative_curvatures(outer: Layer, inner: Layer) -> tuple[float, float]:
     return 0.5 * (u - v), 0.5 * (u + v)
 
 
-def _complete_elliptic(ratio: float) -> tuple[float, float]:
-    """K(m) and E(m) for m = 1 - ratio^2, accurate as ratio -> 0 (m -> 1) [-]."""
-    k2 = ratio * ratio
-    return float(special.ellipkm1(k2)), float(special.ellipe(1.0 - k2))
+def complete_elliptic(ratio: float) -> tuple[float, float]:
+    """Complete elliptic integrals K(m) and E(m) of parameter m = 1 - ratio^2 [-].
+
+    Arithmetic–geometric mean (DLMF 19.8.1–19.8.2; Abramowitz & Stegun 17.6): with
+    a_0 = 1, b_0 = ratio (= k'), c_0^2 = m, a_{n+1} = (a_n + b_n)/2, b_{n+1} = sqrt(a_n b_n),
+    c_{n+1} = (a_n - b_n)/2: K = pi / (2 M(1, k')), E = K (1 - sum_n 2^(n-1) c_n^2).
+    Quadratic convergence to machine precision, accurate as ratio -> 0 (m -> 1) because the
+    complementary modulus k' is the input. Pure Python: keeps scipy off the import path
+    of the command line.
+
+    Args:
+        ratio: Complementary modulus k' = b/a, in (0, 1] [-].
+    """
+    a, b = 1.0, ratio
+    total = 0.5 * (1.0 - ratio * ratio)  # 2^(-1) c_0^2
+    weight = 0.5
+    for _ in range(40):
+        c = 0.5 * (a - b)
+        a, b = 0.5 * (a + b), math.sqrt(a * b)
+        weight *= 2.0
+        total += weight * c * c
+        if abs(c) <= 1e-17 * a:
+            break
+    k = math.pi / (2.0 * a)
+    return k, k * (1.0 - total)
 
 
 def axis_ratio(a_cp: float, b_cp: float, method: Ellipticity = "approx") -> float:
@@ -135,7 +155,7 @@ def axis_ratio(a_cp: float, b_cp: float, method: Ellipticity = "approx") -> floa
     target = b_cp / a_cp
 
     def residual(ratio: float) -> float:
-        kk, ee = _complete_elliptic(ratio)
+        kk, ee = complete_elliptic(ratio)
         return (ee / ratio**2 - kk) / (kk - ee) - target
 
     return float(optimize.brentq(residual, 1e-9, 1.0 - 1e-12, xtol=1e-15, rtol=1e-13))
@@ -155,7 +175,7 @@ def hertz_major_semi_axis(force: float, a_cp: float, b_cp: float, e_star: float,
         e_star: Contact modulus E*, 1/E* = (1-nu_1^2)/E_1 + (1-nu_2^2)/E_2 [Pa].
         ratio: Axis ratio b/a [-].
     """
-    _, ee = _complete_elliptic(ratio)
+    _, ee = complete_elliptic(ratio)
     return float((3.0 * ee * force / (2.0 * math.pi * e_star * ratio**2 * (a_cp + b_cp))) ** (1.0 / 3.0))
 
 
@@ -174,7 +194,7 @@ def mindlin_eta(ratio: float, poisson: float, angle: float) -> float:
         angle: Angle tau between the force and the major axis [rad].
     """
     m = 1.0 - ratio * ratio
-    kk, ee = _complete_elliptic(ratio)
+    kk, ee = complete_elliptic(ratio)
     if m < _ETA_SERIES_M:
         k_minus_e_over_m = 0.5 * math.pi * (0.5 + 3.0 * m / 16.0 + 15.0 * m * m / 128.0)
     else:

@@ -60,7 +60,9 @@ def test_ei_floats_are_full_precision_round_trip() -> None:
 
 
 def test_ei_sweep_nesting_model_tension_mu() -> None:
-    code, out, _ = run("ei", "cardinal", "--tension", "0.13,0.40", "--mu", "0.5,0.7", "--model", "both", "--points", "3", "-q")
+    code, out, _ = run(
+        "ei", "cardinal", "--tension", "0.13,0.40", "--mu", "0.5,0.7", "--model", "both", "--points", "3", "-q"
+    )
     assert code == 0
     table = rows(out)
     keys = [(r["model"], r["tension_rts"], r["mu"]) for r in table[::3]]
@@ -133,7 +135,10 @@ def test_bad_conductor_file_exit_2_for_every_command(tmp_path: Path, command: st
     code, out, err = run(command, str(path))
     assert code == 2
     assert out == ""
-    assert err.strip() == f"cablebend: error: {path}: layers[2].lay_angle_deg = 50.0 is outside the allowed range (0, 45) deg"
+    assert (
+        err.strip()
+        == f"cablebend: error: {path}: layers[2].lay_angle_deg = 50.0 is outside the allowed range (0, 45) deg"
+    )
 
 
 def test_validate_good_file(tmp_path: Path) -> None:

@@ -105,7 +105,11 @@ BAD_CASES = [
     ("layers.1.wire_count", 13, ["layers[1].wire_count = 13", "do not fit", "[3, 12]"]),
     ("layers.0.wire_count", 7, ["layers[0].wire_count = 7", "[3, 6]"]),
     ("layers.0.wire_count", 2, ["layers[0].wire_count = 2", "[3, inf)"]),
-    ("layers.2.lay_direction", "right", ["layers[2].lay_direction = 'right'", "same-direction lay is outside the model"]),
+    (
+        "layers.2.lay_direction",
+        "right",
+        ["layers[2].lay_direction = 'right'", "same-direction lay is outside the model"],
+    ),
     ("layers.2.lay_direction", "up", ["layers[2].lay_direction = 'up'", "'left' or 'right'"]),
     ("friction_coefficient", -0.1, ["friction_coefficient = -0.1", "[0, inf)"]),
     ("rated_tensile_strength_kn", 0.0, ["rated_tensile_strength_kn = 0.0", "(0, inf)"]),
@@ -160,7 +164,9 @@ positive = st.floats(min_value=0.5, max_value=6.0)
     angles=st.lists(st.floats(min_value=1.0, max_value=44.0), min_size=1, max_size=4),
     mu=st.floats(min_value=0.0, max_value=3.0),
 )
-def test_property_toml_round_trip_of_generated_conductors(d_core: float, d: float, angles: list[float], mu: float) -> None:
+def test_property_toml_round_trip_of_generated_conductors(
+    d_core: float, d: float, angles: list[float], mu: float
+) -> None:
     layers = []
     radius = 0.0
     previous = d_core

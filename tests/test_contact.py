@@ -159,3 +159,15 @@ def test_linear_compliance_is_two_thirds_of_mindlin_constant() -> None:
         lay = cable.layers[contact.layer]
         expected = (2.0 - lay.poisson_ratio) * contact.eta / (8.0 * lay.shear_modulus * contact.semi_axis_a)
         assert contact.compliance == pytest.approx(expected, rel=ROUNDING_RTOL)
+
+
+@pytest.mark.parametrize("ratio", [1.0, 0.999999, 0.5, 0.13, 0.01, 1e-6])
+def test_complete_elliptic_agm_matches_scipy(ratio: float) -> None:
+    """DLMF 19.8.1–2 (AGM) against scipy's ellipkm1/ellipe; both are accurate to ~1e-15."""
+    from scipy import special
+
+    from cablebend.contact import complete_elliptic
+
+    k, e = complete_elliptic(ratio)
+    assert k == pytest.approx(special.ellipkm1(ratio * ratio), rel=1e-13)
+    assert e == pytest.approx(special.ellipe(1.0 - ratio * ratio), rel=1e-13)

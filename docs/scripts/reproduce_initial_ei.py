@@ -61,7 +61,11 @@ def main() -> None:
     header = "| reading | " + " | ".join(f"{n} {t:.0%}" for n, t, _ in QUOTED) + " | worst C/P | worst S32 |"
     print(header)
     print("|" + "---|" * (len(QUOTED) + 3))
-    print("| quoted (paper) | " + " | ".join("0.68–0.80" if q is None else f"{q:.2f}" for _, _, q in QUOTED) + " | ±0.03 | ±0.05 |")
+    print(
+        "| quoted (paper) | "
+        + " | ".join("0.68–0.80" if q is None else f"{q:.2f}" for _, _, q in QUOTED)
+        + " | ±0.03 | ±0.05 |"
+    )
     rows = [(label, [initial_ratio(n, t, opts) for n, t, _ in QUOTED]) for label, opts in READINGS]
     rows.append(("phase-averaged phi_0 (24 phases)", [phase_averaged(n, t) for n, t, _ in QUOTED]))
     for label, values in rows:
