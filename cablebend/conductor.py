@@ -122,8 +122,8 @@ class Conductor(BaseModel):
         default=DEFAULT_BEARING_YIELD_MPA, description="R_cY of pairs not listed in bearing_yield [MPa]."
     )
     bearing_yield: list[BearingYield] = Field(default_factory=list, description="R_cY per material pair.")
-    sources: Sources
-    core: Core
+    sources: Sources = Field(description="Where each figure comes from ([sources] table).")
+    core: Core = Field(description="The straight core wire ([core] table).")
     layers: list[WireLayer] = Field(min_length=1, description="Helical layers, innermost first.")
 
     @model_validator(mode="after")

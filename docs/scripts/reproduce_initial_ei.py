@@ -57,6 +57,26 @@ def phase_averaged(name: str, fraction: float, samples: int = 24) -> float:
     return float(np.mean(values))
 
 
+def s32_sensitivity() -> None:
+    """S32 EI(0)/EI_max at 17 % / 34 % RTS against its two assumed figures (defaults otherwise)."""
+    base = load_conductor("s32")
+    strengths = (0.8, 1.0, 1.2, 1.6, 2.0)
+    print()
+    print("| S32 RTS [kN] | " + " | ".join(f"R_cY {r:g} GPa" for r in strengths) + " |")
+    print("|" + "---|" * (len(strengths) + 1))
+    for rts in (850.0, 958.0, 1064.0):
+        cells = []
+        for r_cy in strengths:
+            desc = base.model_copy(update={"rated_tensile_strength_kn": rts, "default_bearing_yield_mpa": r_cy * 1e3})
+            cable = desc.to_cable()
+            pair = []
+            for fraction in (0.17, 0.34):
+                law = SectionLaw(cable, fraction * cable.rated_tensile_strength, 0.5, "tc", DEFAULT)
+                pair.append(law.initial_stiffness() / law.ei_max)
+            cells.append(f"{pair[0]:.3f} / {pair[1]:.3f}")
+        print(f"| {rts:g} | " + " | ".join(cells) + " |")
+
+
 def main() -> None:
     header = "| reading | " + " | ".join(f"{n} {t:.0%}" for n, t, _ in QUOTED) + " | worst C/P | worst S32 |"
     print(header)
@@ -73,6 +93,7 @@ def main() -> None:
         dev_s = max(abs(v - q) for v, (n, _, q) in zip(values, QUOTED, strict=True) if q is not None and n == "s32")
         cells = " | ".join(f"{v:.3f}" for v in values)
         print(f"| {label} | {cells} | {dev_cp:.3f} | {dev_s:.3f} |")
+    s32_sensitivity()
 
 
 if __name__ == "__main__":
