@@ -44,7 +44,11 @@ def test_shipped_conductors_match_table_1(paper_text: str) -> None:
 def test_quoted_initial_values_are_in_the_paper(paper_text: str) -> None:
     """The figures test_section checks against are the paper's words."""
     flat = re.sub(r"\s+", " ", paper_text)
-    for quoted in ("0.68EI_{max}$ and $0.80EI_{max}", "0.75EI_{max}$ and $0.82EI_{max}", "0.55EI_{max}$ and $0.61EI_{max}"):
+    for quoted in (
+        "0.68EI_{max}$ and $0.80EI_{max}",
+        "0.75EI_{max}$ and $0.82EI_{max}",
+        "0.55EI_{max}$ and $0.61EI_{max}",
+    ):
         assert quoted in flat
     assert "13%, 26% and 40% RTS" in flat
     assert "17% RTS and 34% RTS" in flat
