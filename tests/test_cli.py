@@ -221,3 +221,24 @@ def test_usage_error_exit_2() -> None:
     assert code == 2
     code, _, _ = run("ei", "cardinal", "--no-such-option")
     assert code == 2
+
+
+def test_analysis_failure_exit_1_and_no_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A non-finite result is an analysis failure: exit 1, a message saying what to change, no CSV."""
+    import cablebend.section
+
+    original = cablebend.section.SectionLaw.evaluate
+
+    def poisoned(self: SectionLaw, kappa: np.ndarray) -> object:
+        res = original(self, kappa)
+        res.ei_tangent[len(kappa) // 2] = np.nan
+        return res
+
+    monkeypatch.setattr(cablebend.section.SectionLaw, "evaluate", poisoned)
+    target = tmp_path / "ei.csv"
+    code, out, err = run("ei", "cardinal", "--points", "5", "-o", str(target))
+    assert code == 1
+    assert out == ""
+    assert "non-finite tangent at curvature" in err
+    assert "narrow --kappa-min/--kappa-max" in err
+    assert not target.exists()
