@@ -146,9 +146,9 @@ class _Wires:
     smear: FloatArray  # E A sin(beta) Delta phi D / R: compatible-reading factor [-]
 
 
-def _first_crossing(
+def first_crossing(
     gradient: FloatArray,
-    mu: float,
+    mu: float | FloatArray,
     p0: float | FloatArray,
     slope: FloatArray,
     coef: FloatArray,
@@ -158,12 +158,12 @@ def _first_crossing(
 
     p(kappa) = p0 + slope kappa + sum_k coef_k min(kappa, break_k): the pressure per radian
     of Eq. (12) with outer layers that freeze at their own onsets. Solved exactly on each
-    linear segment; ``inf`` where the wire never slips.
+    linear segment; ``inf`` where the wire never slips. ``mu`` may be an array (one factor
+    per wire, e.g. mu times a target load ratio).
     """
     size = gradient.shape[0]
     p0_arr = np.broadcast_to(np.asarray(p0, dtype=np.float64), (size,))
-    if mu == 0.0:
-        return np.zeros(size)
+    mu_arr = np.broadcast_to(np.asarray(mu, dtype=np.float64), (size,))
     result = np.full(size, np.inf)
     found = np.zeros(size, dtype=bool)
     sorted_breaks = np.sort(breaks, axis=1)
@@ -180,10 +180,10 @@ def _first_crossing(
         frozen = np.where(active, 0.0, coef * np.where(np.isfinite(breaks), breaks, 0.0))
         intercept = p0_arr + np.sum(frozen, axis=1)
         lo_safe = np.where(np.isfinite(lo), lo, 0.0)
-        f_lo = gradient * lo_safe - mu * (intercept + seg_slope * lo_safe)
-        denom = gradient - mu * seg_slope
+        f_lo = gradient * lo_safe - mu_arr * (intercept + seg_slope * lo_safe)
+        denom = gradient - mu_arr * seg_slope
         with np.errstate(divide="ignore", invalid="ignore"):
-            inner = np.where(denom > 0.0, mu * intercept / denom, np.inf)
+            inner = np.where(denom > 0.0, mu_arr * intercept / denom, np.inf)
         candidate = np.where(f_lo >= 0.0, lo_safe, np.where(inner <= hi, inner, np.inf))
         hit = usable & np.isfinite(candidate)
         result = np.where(hit, candidate, result)
@@ -228,7 +228,11 @@ class SectionLaw:
         )
         self._t0 = initial_tensions(cable, self.tension)
         self._weights = pressure_weights(cable, opts.pressure_form)
-        self.wires = self._build_wires()
+        self.wires = self._build_wires(1.0)
+        #: The same wires' constants at -phi: wire j under a curvature -kappa is in the state
+        #: of a wire at -phi_j under +kappa (mirror about the bending plane). Used by the
+        #: path-dependent state for negative curvatures.
+        self.mirror = self._build_wires(-1.0)
 
     # ----------------------------------------------------------------- wire set
     def _layer_constants(self, i: int, phi: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -257,7 +261,7 @@ class SectionLaw:
             )
             breaks = np.stack([onsets[m] for m in outer], axis=1) if outer else np.zeros((phi.size, 0))
             p0 = float(w[k] @ t0)
-            kappa_s = _first_crossing(g_k, self.mu, p0, w[k, k] * s_k, coef, breaks)
+            kappa_s = first_crossing(g_k, self.mu, p0, w[k, k] * s_k, coef, breaks)
             onsets[k] = self._tension_guard(kappa_s, float(t0[k]), s_k)
         return onsets
 
@@ -286,7 +290,7 @@ class SectionLaw:
             kappa_s = np.where(sin_psi > 1e-12, t_tilde * g / (ear * sin_psi), lam * t_tilde / ear)
         return self._tension_guard(kappa_s, float(t0[i]), s_i)
 
-    def _build_wires(self) -> _Wires:
+    def _build_wires(self, mirror: float) -> _Wires:
         cable = self.cable
         n_layers = cable.layer_count
         rows: dict[str, list[FloatArray]] = {
@@ -311,7 +315,7 @@ class SectionLaw:
         w = self._weights
         for i in range(1, n_layers + 1):
             lay = cable.layers[i]
-            phi = wire_phases(lay.wire_count, self.options.phase)
+            phi = mirror * wire_phases(lay.wire_count, self.options.phase)
             s_i, g_i = self._layer_constants(i, phi)
             local = self._local_onsets(i, phi)
             use_local = self.model == "tc" or self.options.slip_criterion == "local"
@@ -371,16 +375,17 @@ class SectionLaw:
         wires = self.wires
         return [float(np.min(wires.onset[wires.layer == i])) for i in range(1, self.cable.layer_count + 1)]
 
-    def increments(self, kappa: FloatArray) -> tuple[FloatArray, FloatArray]:
+    def increments(self, kappa: FloatArray, mirror: bool = False) -> tuple[FloatArray, FloatArray]:
         """Wire tension increments Delta T and their derivatives dDelta T/dkappa.
 
         Args:
             kappa: Curvatures >= 0, shape (K,) [1/m].
+            mirror: Evaluate the mirror constants, i.e. the wires under -kappa.
 
         Returns:
             (Delta T [N], dDelta T/dkappa [N m]), each of shape (wires, K).
         """
-        wr = self.wires
+        wr = self.mirror if mirror else self.wires
         k = np.asarray(kappa, dtype=np.float64)[None, :]
         onset = wr.onset[:, None]
         stuck = k < onset
@@ -390,16 +395,30 @@ class SectionLaw:
         slope = np.where(stuck, stick, 0.0)
         comp = wr.compliant
         if self.model == "tc" and comp.any():
-            d_tc, s_tc = self._compliant_increments(comp, k_eff, stuck[comp])
+            d_tc, s_tc = self._compliant_increments(wr, comp, k_eff, stuck[comp])
             delta[comp] = d_tc
             slope[comp] = s_tc
         return delta, slope
 
+    def frozen_levels(self) -> tuple[FloatArray, FloatArray]:
+        """Tension increment each wire keeps in gross slip, for +kappa and for -kappa [N].
+
+        The value at the wire's own onset (T_elast for TC, T_stick for StS); +-inf where the
+        wire never slips in that sense (sign of its stick increment).
+        """
+        levels = []
+        for mirror in (False, True):
+            wr = self.mirror if mirror else self.wires
+            finite = np.isfinite(wr.onset)
+            at = np.where(finite, wr.onset, 0.0)
+            delta = np.array([self.increments(np.array([k]), mirror)[0][w, 0] for w, k in enumerate(at)])
+            levels.append(np.where(finite, delta, np.sign(wr.stick) * np.inf))
+        return levels[0], levels[1]
+
     def _compliant_increments(
-        self, comp: np.ndarray, k_eff: FloatArray, stuck: np.ndarray
+        self, wr: _Wires, comp: np.ndarray, k_eff: FloatArray, stuck: np.ndarray
     ) -> tuple[FloatArray, FloatArray]:
         """TC tension increments of the compliant wires (Eqs. (14)–(18)) [N], [N m]."""
-        wr = self.wires
         mu = self.mu
         ke = k_eff[comp]
         stick = wr.stick[comp, None]

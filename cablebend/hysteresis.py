@@ -1,0 +1,594 @@
+"""Path-dependent section state: StS and TC hysteresis along any curvature history.
+
+Pipeline stage 4. SI units: curvature [1/m], moment [N m], tension [N]. The interface is one
+pure function of a committed state and new curvatures, vectorised over many sections:
+
+    update = law.update(state, kappa_new)   # -> moment, tangent, trial state
+    state = update.state                    # commit only when the caller accepts it
+
+A trial update never mutates the committed state (all arrays are replaced, not written).
+Readings and their justification: docs/hysteresis.md; notes/physics.md §8.
+
+* **StS wire** = elastic–perfectly-plastic element in its tension increment Delta T:
+  stiffness S = E A R sin(phi) cos^2(beta) per unit curvature, limits -t_down <= Delta T <= t_up.
+  The limits are the wire's own first-loading slip tensions in the two senses of bending,
+  |S| kappa_s(phi) and |S| kappa_s(-phi), taken from the monotonic law (either criterion), so
+  the first-loading branch is the ``ei`` law exactly in both senses. At every reversal the
+  wire re-sticks; a clipped trial is the exact return map, so slip onsets inside a step are
+  located exactly and the state does not depend on the step size.
+* **TC wire** (layers >= 2, paper reading): Delta T = c + S kappa - sgn(S) F mu p(kappa) h with
+  F = E A sin(beta) D / R (Eqs. (15)–(18)), p the pressure per radian of Eqs. (6)/(13) and h
+  the normalised Mindlin–Deresiewicz contact displacement, a function of the load ratio
+  y = b + G (kappa - kappa_ref) / (mu p(kappa)) (Eq. (14) over mu P; b = kappa_ref = 0 until
+  the first gross slip, then the slip point of the last re-stick). h follows the
+  virgin curve h = sgn(y)(1 - (1 - |y|)^(2/3)) and, from a reversal point (y_r, h_r) in the
+  direction d, the Mindlin–Deresiewicz branch h = h_r + 2 d (1 - (1 - |y - y_r|/2)^(2/3));
+  a stack of reversal points per contact gives Masing's memory rule (a branch that passes
+  the reversal point it started inside closes, nested loops included). At |y| = 1 on the
+  envelope the wire slips grossly and keeps its tension (the ``ei`` law's frozen T_elast);
+  on reversal it re-sticks with its base at the slip point. For constant p this is exact
+  Mindlin–Deresiewicz; with p following the tensions it is the same law in the normalised
+  load ratio, which reduces to the monotonic TC law on first loading (docs/hysteresis.md).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cablebend.errors import InputError
+from cablebend.geometry import FloatArray
+from cablebend.section import SectionLaw
+
+IntArray = NDArray[np.int64]
+
+#: Initial depth of the per-contact stack of reversal points; grows on demand.
+STACK_DEPTH = 8
+#: Smallest 1 - u in the Mindlin derivative (2/3)(1 - u)^(-1/3): keeps the tangent finite.
+_TINY = 1e-300
+
+
+@dataclass(frozen=True)
+class SectionState:
+    """Committed state of ``n`` sections (arrays are never modified in place).
+
+    Attributes:
+        kappa: Curvature of each section (n,) [1/m].
+        delta: Tension increment Delta T of every wire (n, W) [N].
+        y: Load ratio of each compliant contact (n, C) [-].
+        h: Normalised Mindlin displacement (n, C) [-].
+        base: b, the load ratio at the last re-stick (0 before any gross slip) (n, C) [-].
+        kappa_ref: Curvature of the last re-stick (0 before any gross slip) (n, C) [1/m].
+        offset: c in Delta T = c + S kappa - sgn(S) F mu p h (n, C) [N].
+        pressure: p at the committed curvature (n, C) [N/rad].
+        branch_p: Constant pressure normalising y on a branch that starts at a gross-slip
+            point (calibrated so that the opposite slip is reached at the wire's fixed slip
+            level); 0 where y uses the current p(kappa) (n, C) [N/rad].
+        slip: 0 stuck / micro-slip, +1 or -1 gross slip in that sense (n, C).
+        direction: Sense of the last curvature change, 0 before any (n,).
+        stack_y: Reversal points y_r (n, C, depth) [-]; stack_h: their h_r [-].
+        depth: Number of reversal points in use (n, C).
+    """
+
+    kappa: FloatArray
+    delta: FloatArray
+    y: FloatArray
+    h: FloatArray
+    base: FloatArray
+    kappa_ref: FloatArray
+    offset: FloatArray
+    pressure: FloatArray
+    branch_p: FloatArray
+    slip: IntArray
+    direction: IntArray
+    stack_y: FloatArray
+    stack_h: FloatArray
+    depth: IntArray
+
+
+@dataclass(frozen=True)
+class SectionUpdate:
+    """Result of a trial update: moment, tangent stiffness and the trial state.
+
+    Attributes:
+        moment: M of each section (n,) [N m].
+        tangent: dM/dkappa for continued motion in the same sense (n,) [N m^2].
+        state: The trial state (commit it by using it as the next committed state).
+    """
+
+    moment: FloatArray
+    tangent: FloatArray
+    state: SectionState
+
+
+def _g(u: FloatArray) -> FloatArray:
+    """Mindlin virgin shape 1 - (1 - u)^(2/3), u in [0, 1] [-]."""
+    return 1.0 - np.maximum(1.0 - u, 0.0) ** (2.0 / 3.0)
+
+
+def _dg(u: FloatArray) -> FloatArray:
+    """Derivative (2/3)(1 - u)^(-1/3) of the Mindlin shape [-]."""
+    return (2.0 / 3.0) * np.maximum(1.0 - u, _TINY) ** (-1.0 / 3.0)
+
+
+class HysteresisLaw:
+    """The path-dependent version of a :class:`SectionLaw` (StS, or TC paper reading).
+
+    Args:
+        law: The monotonic section law whose wires and constants are reused.
+
+    Raises:
+        InputError: for the TC compatible reading, which has no hysteresis law here.
+    """
+
+    def __init__(self, law: SectionLaw) -> None:
+        if law.model == "tc" and law.options.tc_reading != "paper":
+            raise InputError("--tc-reading = 'compatible': hysteresis is defined for the paper reading only")
+        self.law = law
+        wires, mirror = law.wires, law.mirror
+        self.ei_min = law.ei_min
+        self.stick = wires.stick
+        self.lever = wires.lever
+        compliant = wires.compliant if law.model == "tc" else np.zeros_like(wires.compliant)
+        self.compliant = compliant
+        self.plain = ~compliant
+        stick_abs = np.abs(wires.stick)
+        with np.errstate(invalid="ignore"):
+            up_first = np.where(stick_abs > 0.0, stick_abs * wires.onset, np.inf)
+            up_mirror = np.where(stick_abs > 0.0, stick_abs * mirror.onset, np.inf)
+        positive = wires.stick > 0.0
+        #: StS limits: Delta T <= up, Delta T >= -down [N].
+        self.up = np.where(positive, up_first, up_mirror)
+        self.down = np.where(positive, up_mirror, up_first)
+        self.mu = law.mu
+        idx = np.flatnonzero(compliant)
+        self.idx = idx
+        self.c_stick = wires.stick[idx]
+        self.c_sign = np.sign(wires.stick[idx])
+        self.c_grad = wires.gradient[idx]
+        self.c_relief = wires.relief[idx]
+        self.c_lever = wires.lever[idx]
+        self._plus = (wires.p0[idx], wires.p_slope[idx], wires.p_coef[idx], wires.p_break[idx])
+        level_plus, level_minus = law.frozen_levels()
+        #: Tension increment a compliant wire keeps in gross slip for kappa > 0 / kappa < 0 [N].
+        self.level_plus = level_plus[idx]
+        self.level_minus = level_minus[idx]
+        finite = np.concatenate([wires.onset[np.isfinite(wires.onset)], mirror.onset[np.isfinite(mirror.onset)], [0.0]])
+        #: Search span for a branch's slip level [1/m].
+        self._span = 2.0 * float(np.max(finite)) + 1.0
+        self._minus = (mirror.p0[idx], mirror.p_slope[idx], mirror.p_coef[idx], mirror.p_break[idx])
+
+    # ------------------------------------------------------------------ state
+    def initial_state(self, sections: int) -> SectionState:
+        """Unbent sections (kappa = 0, all wires at T_0, virgin contacts)."""
+        n, c, w = sections, self.idx.size, self.stick.size
+        zeros = np.zeros((n, c))
+        return SectionState(
+            kappa=np.zeros(n), delta=np.zeros((n, w)), y=zeros, h=zeros, base=zeros, kappa_ref=zeros, offset=zeros,
+            pressure=np.broadcast_to(self._plus[0][None, :], (n, c)).copy(), branch_p=zeros,
+            slip=np.zeros((n, c), dtype=np.int64), direction=np.zeros(n, dtype=np.int64),
+            stack_y=np.zeros((n, c, STACK_DEPTH)), stack_h=np.zeros((n, c, STACK_DEPTH)),
+            depth=np.zeros((n, c), dtype=np.int64),
+        )  # fmt: skip
+
+    # ------------------------------------------------------------------ pressure
+    def _pressure(self, kappa: FloatArray, cols: IntArray | None) -> tuple[FloatArray, FloatArray]:
+        """Pressure per radian p and dp/dkappa of contacts ``cols`` at curvatures ``kappa`` [N/rad].
+
+        p(kappa) is the pressure of the monotonic law (Eqs. (6)/(13)) for kappa >= 0 and that of
+        the mirror wire at |kappa| for kappa < 0 (section.SectionLaw.mirror). ``cols`` gives
+        the contact of each entry; ``None`` means kappa has shape (n, C), one column per contact.
+        """
+        k = np.abs(kappa)
+        neg = kappa < 0.0
+        values = []
+        for p0, slope, coef, brk in (self._plus, self._minus):
+            if cols is not None:
+                p0, slope, coef, brk = p0[cols], slope[cols], coef[cols], brk[cols]
+            p = p0 + slope * k
+            dp = slope + np.zeros_like(k)
+            for m in range(coef.shape[-1]):  # outer layers (at most N - 1 terms)
+                cm, bm = coef[..., m], brk[..., m]
+                p = p + cm * np.minimum(k, bm)
+                dp = dp + np.where(k < bm, cm, 0.0)
+            values.append((p, dp))
+        p = np.where(neg, values[1][0], values[0][0])
+        dp = np.where(neg, -values[1][1], values[0][1])
+        return p, dp
+
+    def _load_ratio(
+        self, kappa: FloatArray, cols: IntArray | None, base: FloatArray, kappa_ref: FloatArray, branch_p: FloatArray
+    ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """y = b + G (kappa - kappa_ref) / (mu p), dy/dkappa, p and dp/dkappa [-], [m], [N/rad].
+
+        p is the current pressure p(kappa), or the constant ``branch_p`` where that is > 0.
+        Where the pressure has vanished (p <= 0) the ratio is infinite: the contact slides.
+        """
+        p, dp = self._pressure(kappa, cols)
+        grad = self.c_grad if cols is None else self.c_grad[cols]
+        arm = kappa - kappa_ref
+        fixed = branch_p > 0.0
+        p_used = np.where(fixed, branch_p, p)
+        dp_used = np.where(fixed, 0.0, dp)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.where(p_used > 0.0, grad * arm / (self.mu * p_used), np.sign(arm) * np.inf)
+            ratio = np.where(arm == 0.0, 0.0, ratio)
+            dy = np.where(p_used > 0.0, grad * (p_used - arm * dp_used) / (self.mu * p_used * p_used), 0.0)
+        return base + ratio, dy, p, dp
+
+    def _crossing(
+        self, k0: FloatArray, k1: FloatArray, cols: IntArray, g: Callable[[FloatArray], FloatArray]
+    ) -> FloatArray:
+        """First curvature from k0 towards k1 where g(kappa) >= 0, exactly [1/m].
+
+        Every g used here is piecewise linear in kappa with kinks only where the pressure p
+        has them (at 0 and at the outer layers' onsets, on either side), so g is evaluated at
+        every kink inside the step and the root is the linear interpolation on the segment
+        where it changes sign: exact to rounding, whatever the step size. Returns k1 where g
+        stays negative.
+        """
+        m = k0.size
+        brk_plus = self._plus[3][cols]
+        brk_minus = self._minus[3][cols]
+        lo, hi = np.minimum(k0, k1), np.maximum(k0, k1)
+        candidates = np.concatenate([k0[:, None], k1[:, None], np.zeros((m, 1)), brk_plus, -brk_minus], axis=1)
+        inside = (candidates >= lo[:, None]) & (candidates <= hi[:, None]) & np.isfinite(candidates)
+        candidates = np.sort(np.where(inside, candidates, k1[:, None]), axis=1)
+        candidates = np.where((k1 < k0)[:, None], candidates[:, ::-1], candidates)  # in the sense of motion
+        values = g(candidates)
+        beyond = values >= 0.0
+        first = np.where(beyond.any(axis=1), np.argmax(beyond, axis=1), candidates.shape[1] - 1)
+        prev = np.maximum(first - 1, 0)
+        rows = np.arange(m)
+        ka, kb = candidates[rows, prev], candidates[rows, first]
+        ga, gb = values[rows, prev], values[rows, first]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            root = np.where(gb != ga, ka - ga * (kb - ka) / (gb - ga), kb)
+        root = np.where(first == 0, ka, root)
+        return np.asarray(np.clip(np.where(np.isfinite(root), root, kb), lo, hi), dtype=np.float64)
+
+    def _slip_onset(
+        self,
+        k0: FloatArray,
+        k1: FloatArray,
+        cols: IntArray,
+        base: FloatArray,
+        kappa_ref: FloatArray,
+        branch_p: FloatArray,
+        target: FloatArray,
+    ) -> FloatArray:
+        """Curvature in [k0, k1] where the load ratio y reaches ``target`` (+-1) [1/m].
+
+        y = target  <=>  g = sign(t) G (kappa - kappa_ref) - mu |t - b| p(kappa) = 0 (y - t has the
+        sign of g for p > 0, and g >= 0 wherever the pressure has vanished). With a constant
+        branch pressure y is linear in kappa and the root is closed-form.
+        """
+        with np.errstate(divide="ignore", invalid="ignore"):
+            linear = kappa_ref + (target - base) * self.mu * branch_p / self.c_grad[cols]
+        lo, hi = np.minimum(k0, k1), np.maximum(k0, k1)
+        linear = np.clip(np.where(np.isfinite(linear), linear, k1), lo, hi)
+        general = self._slip_onset_general(k0, k1, cols, base, kappa_ref, target)
+        return np.where(branch_p > 0.0, linear, general)
+
+    def _slip_onset_general(
+        self,
+        k0: FloatArray,
+        k1: FloatArray,
+        cols: IntArray,
+        base: FloatArray,
+        kappa_ref: FloatArray,
+        target: FloatArray,
+    ) -> FloatArray:
+        """:meth:`_slip_onset` for y normalised by the current pressure p(kappa) [1/m]."""
+        grad = self.c_grad[cols][:, None]
+        scale = (self.mu * np.abs(target - base))[:, None]
+        sense = np.sign(target)[:, None]
+        ref = kappa_ref[:, None]
+
+        def g(kappa: FloatArray) -> FloatArray:
+            p, _ = self._pressure(kappa, cols[:, None])
+            return np.asarray(sense * grad * (kappa - ref) - scale * p, dtype=np.float64)
+
+        return self._crossing(k0, k1, cols, g)
+
+    def _level_reach(
+        self, k_r: FloatArray, cols: IntArray, offset: FloatArray, sense: FloatArray, level: FloatArray
+    ) -> FloatArray:
+        """Curvature beyond k_r (in ``sense``) where the full-slip branch value
+        offset + S kappa - sgn(S) F mu p(kappa) sense reaches ``level``; nan if never [1/m]."""
+        stick = self.c_stick[cols][:, None]
+        mu_f = (self.mu * self.c_relief[cols] * self.c_sign[cols])[:, None]
+        sign = (np.sign(self.c_stick[cols]) * sense)[:, None]
+        off, lev, sen = offset[:, None], level[:, None], sense[:, None]
+
+        def g(kappa: FloatArray) -> FloatArray:
+            p, _ = self._pressure(kappa, cols[:, None])
+            return np.asarray(sign * (off + stick * kappa - mu_f * p * sen - lev), dtype=np.float64)
+
+        far = k_r + sense * self._span
+        root = self._crossing(k_r, far, cols, g)
+        reached = g(root[:, None])[:, 0] >= -1e-9 * (np.abs(level) + 1.0)
+        return np.where(reached & np.isfinite(level), root, np.nan)
+
+    def _pressure_return(self, k0: FloatArray, k1: FloatArray, cols: IntArray) -> FloatArray:
+        """Curvature in [k0, k1] where a vanished pressure becomes positive again [1/m]."""
+
+        def g(kappa: FloatArray) -> FloatArray:
+            p, _ = self._pressure(kappa, cols[:, None])
+            return np.asarray(p, dtype=np.float64)
+
+        return self._crossing(k0, k1, cols, g)
+
+    # ------------------------------------------------------------------ update
+    def update(self, state: SectionState, kappa_new: FloatArray) -> SectionUpdate:
+        """Trial update of every section from its committed state to ``kappa_new``.
+
+        Args:
+            state: Committed state (not modified).
+            kappa_new: New curvature of each section, shape (n,) [1/m].
+        """
+        k1 = np.asarray(kappa_new, dtype=np.float64)
+        k0 = state.kappa
+        dk = k1 - k0
+        sense = np.sign(dk).astype(np.int64)
+        moving = sense != 0
+        direction = np.where(moving, sense, state.direction)
+
+        # StS wires: elastic-perfectly-plastic return map (exact for any step).
+        trial = state.delta + self.stick[None, :] * dk[:, None]
+        delta = np.clip(trial, -self.down[None, :], self.up[None, :])
+        inside = (trial < self.up[None, :]) & (trial > -self.down[None, :])
+        slope = np.where(inside, self.stick[None, :], 0.0)
+        delta = np.where(self.plain[None, :], delta, state.delta)
+        slope = np.where(self.plain[None, :], slope, 0.0)
+
+        new = state
+        if self.idx.size:
+            d_c, s_c, new = self._update_contacts(state, k0, k1, sense, moving)
+            delta[:, self.idx] = d_c
+            slope[:, self.idx] = s_c
+        moment = self.ei_min * k1 + delta @ self.lever
+        tangent = self.ei_min + slope @ self.lever
+        final = replace(new, kappa=k1, delta=delta, direction=direction)
+        return SectionUpdate(moment, tangent, final)
+
+    def _update_contacts(
+        self, state: SectionState, k0: FloatArray, k1: FloatArray, sense: IntArray, moving: np.ndarray
+    ) -> tuple[FloatArray, FloatArray, SectionState]:
+        """Mindlin–Deresiewicz update of the compliant wires; returns Delta T, slope, state.
+
+        Order of events inside a step, each located exactly: a contact without pressure at
+        the start re-sticks, fresh, where the pressure returns; a contact in gross slip whose
+        sense reverses re-sticks with its base at the slip point; a stuck contact that
+        reverses pushes a reversal point; loops the new point passes are closed (Masing);
+        a contact on the envelope that reaches |y| = 1 slips grossly and keeps its tension.
+        """
+        n, c = state.y.shape
+        delta0 = state.delta[:, self.idx]
+        if self.mu == 0.0:  # frictionless: every wire slips at once and carries nothing
+            return delta0, np.zeros((n, c)), state
+        mu_f = self.mu * self.c_relief[None, :] * self.c_sign[None, :]  # sgn(S) F mu
+        stick_c = self.c_stick[None, :]
+        # Sense of motion; a section that does not move is evaluated for continued motion in
+        # its last sense (its state is kept unchanged, only the tangent uses d).
+        last = np.where(state.direction != 0, state.direction, 1)
+        d = np.broadcast_to(np.where(moving, sense, last)[:, None].astype(np.float64), (n, c))
+        mov = np.broadcast_to(moving[:, None], (n, c))
+        k0c = np.broadcast_to(k0[:, None], (n, c))
+        k1c = np.broadcast_to(k1[:, None], (n, c))
+        slip, base, kref, offset, depth = state.slip, state.base, state.kappa_ref, state.offset, state.depth
+        branch_p = state.branch_p
+        stack_y, stack_h = state.stack_y.copy(), state.stack_h.copy()
+        y0, h0 = state.y, state.h
+        start = k0c  # where the contact's motion in this step begins
+
+        # 1. No pressure at the start: the wire is slack, it re-sticks (virgin contact) where
+        #    the pressure returns inside the step, or stays as it is.
+        slack = mov & (state.pressure <= 0.0)
+        revive = np.zeros((n, c), dtype=bool)
+        if slack.any():
+            r, q = np.nonzero(slack)
+            k_back = self._pressure_return(k0c[r, q], k1c[r, q], q)
+            p_end, _ = self._pressure(k1c[r, q], q)
+            back = p_end > 0.0
+            revive[r[back], q[back]] = True
+            k_p = np.zeros((n, c))
+            k_p[r, q] = k_back
+            offset = np.where(revive, delta0 - stick_c * k_p, offset)
+            base = np.where(revive, 0.0, base)
+            kref = np.where(revive, k_p, kref)
+            y0 = np.where(revive, 0.0, y0)
+            h0 = np.where(revive, 0.0, h0)
+            depth = np.where(revive, 0, depth)
+            branch_p = np.where(revive, 0.0, branch_p)
+            start = np.where(revive, k_p, start)
+            slip = np.where(revive, 0, np.where(slack, d.astype(np.int64), slip))
+        # 2. Gross slip reversed: re-stick with the base at the slip point.
+        restick = mov & ~slack & (slip != 0) & (slip == -d)
+        if restick.any():
+            s_f = slip.astype(np.float64)
+            offset = np.where(restick, delta0 - stick_c * k0c + mu_f * state.pressure * s_f, offset)
+            base = np.where(restick, s_f, base)
+            kref = np.where(restick, k0c, kref)
+            y0 = np.where(restick, s_f, y0)
+            h0 = np.where(restick, s_f, h0)
+            stack_y[..., 0] = np.where(restick, s_f, stack_y[..., 0])
+            stack_h[..., 0] = np.where(restick, s_f, stack_h[..., 0])
+            depth = np.where(restick, 1, depth)
+            slip = np.where(restick, 0, slip)
+            # Calibrate the branch so that the opposite gross slip comes at the wire's fixed
+            # slip level in that sense (no drift of the frozen tensions from cycle to cycle).
+            r, q = np.nonzero(restick)
+            sense_rq = d[r, q]
+            level = np.where(sense_rq > 0.0, self.level_plus[q], self.level_minus[q])
+            k_star = self._level_reach(k0c[r, q], q, offset[r, q], sense_rq, level)
+            span = np.abs(k_star - k0c[r, q])
+            with np.errstate(invalid="ignore"):
+                calibrated = np.where(np.isfinite(span), self.c_grad[q] * span / (2.0 * self.mu), 0.0)
+            branch_p = branch_p.copy()
+            branch_p[r, q] = np.where(span == 0.0, 1e-300, calibrated)
+        stuck = slip == 0
+        # 3. A stuck contact that changes sense pushes its reversal point.
+        was = state.direction[:, None]
+        reverse = mov & stuck & ~restick & ~revive & (was == -d) & (was != 0)
+        if reverse.any():
+            if int(depth.max()) + 1 > stack_y.shape[2]:
+                grow = stack_y.shape[2]
+                stack_y = np.concatenate([stack_y, np.zeros((n, c, grow))], axis=2)
+                stack_h = np.concatenate([stack_h, np.zeros((n, c, grow))], axis=2)
+            rows, cc = np.nonzero(reverse)
+            stack_y[rows, cc, depth[rows, cc]] = y0[rows, cc]
+            stack_h[rows, cc, depth[rows, cc]] = h0[rows, cc]
+            depth = np.where(reverse, depth + 1, depth)
+
+        y1, dy1, p1, dp1 = self._load_ratio(k1c, None, base, kref, branch_p)
+        # 4. Masing memory rule: close every loop the new point passes.
+        for _ in range(stack_y.shape[2] + 1):
+            top2 = np.take_along_axis(stack_y, np.maximum(depth - 2, 0)[..., None], axis=2)[..., 0]
+            bound = np.where(depth >= 2, top2, -stack_y[..., 0])
+            passes = mov & stuck & (depth >= 1) & (d * (y1 - bound) >= 0.0)
+            if not passes.any():
+                break
+            depth = np.where(passes, np.where(depth >= 2, depth - 2, 0), depth)
+        top = np.maximum(depth - 1, 0)[..., None]
+        y_r = np.take_along_axis(stack_y, top, axis=2)[..., 0]
+        h_r = np.take_along_axis(stack_h, top, axis=2)[..., 0]
+        on_branch = depth >= 1
+        u_branch = np.clip(np.abs(y1 - y_r) / 2.0, 0.0, 1.0)
+        u_virgin = np.minimum(np.abs(y1), 1.0)
+        h1 = np.where(on_branch, h_r + 2.0 * d * _g(u_branch), np.sign(y1) * _g(u_virgin))
+        dh = np.where(on_branch, _dg(u_branch), _dg(u_virgin))
+        with np.errstate(invalid="ignore"):
+            delta1 = offset + stick_c * k1c - mu_f * p1 * h1
+            slope1 = stick_c - mu_f * (dp1 * h1 + p1 * dh * dy1)
+        # 5. Gross slip on the envelope: locate the onset, freeze Delta T there.
+        new_slip = slip.copy()
+        onset = mov & stuck & ~on_branch & (np.abs(y1) >= 1.0)
+        if onset.any():
+            r, q = np.nonzero(onset)
+            target = np.sign(y1[r, q])
+            k_star = self._slip_onset(start[r, q], k1c[r, q], q, base[r, q], kref[r, q], branch_p[r, q], target)
+            p_star, _ = self._pressure(k_star, q)
+            delta1 = delta1.copy()
+            delta1[r, q] = offset[r, q] + self.c_stick[q] * k_star - mu_f[0, q] * p_star * target
+            new_slip[r, q] = target.astype(np.int64)
+        sliding = ~stuck  # in gross slip (or slack) in the sense of motion: tension kept
+        delta1 = np.where(sliding, delta0, delta1)
+        slipping = new_slip != 0
+        y1 = np.where(slipping, new_slip.astype(np.float64), y1)
+        h1 = np.where(slipping, new_slip.astype(np.float64), h1)
+        slope1 = np.where(slipping, 0.0, slope1)
+        # A section that does not move keeps its contact state exactly.
+        keep = ~mov
+        trial = replace(
+            state,
+            y=np.where(keep, state.y, y1), h=np.where(keep, state.h, h1),
+            base=np.where(keep, state.base, base), kappa_ref=np.where(keep, state.kappa_ref, kref),
+            offset=np.where(keep, state.offset, offset), pressure=np.where(keep, state.pressure, p1),
+            branch_p=np.where(keep, state.branch_p, branch_p),
+            slip=np.where(keep, state.slip, new_slip), stack_y=stack_y, stack_h=stack_h,
+            depth=np.where(keep, state.depth, depth),
+        )  # fmt: skip
+        return np.where(keep, delta0, delta1), slope1, trial
+
+
+@dataclass(frozen=True)
+class CyclePath:
+    """A cyclic curvature history, one column per section.
+
+    Attributes:
+        kappa: Curvatures (steps + 1, n), row 0 the start (kappa = 0) [1/m].
+        cycle: Cycle number of each row (0 for the start and the ramp to the mean) [-].
+        step: Step number within the whole history [-].
+        closed: Per cycle c >= 1, the (first, last) row of its closed part
+            mean+K -> mean-K -> mean+K.
+    """
+
+    kappa: FloatArray
+    cycle: IntArray
+    step: IntArray
+    closed: tuple[tuple[int, int], ...]
+
+
+def cycle_path(amplitude: FloatArray, mean: FloatArray, cycles: int, points_per_cycle: int) -> CyclePath:
+    """The loading path of ``cablebend loop``: cycle 1 is mean -> mean+K -> mean-K -> mean+K,
+    each later cycle mean+K -> mean-K -> mean+K; a ramp 0 -> mean (cycle 0) precedes a
+    non-zero mean. ``points_per_cycle`` (a multiple of 4) steps per full cycle.
+
+    Args:
+        amplitude: K per section (n,) [1/m].
+        mean: Mean curvature per section (n,) [1/m].
+        cycles: Number of cycles, >= 1.
+        points_per_cycle: Steps per cycle, a multiple of 4.
+    """
+    quarter = points_per_cycle // 4
+    half = 2 * quarter
+    t: list[float] = [0.0]
+    cyc: list[int] = [0]
+    ramp = bool(np.any(mean != 0.0))
+    phase_rows: list[tuple[float, float]] = []  # (mean weight, amplitude weight)
+    phase_rows.append((0.0, 0.0))
+    if ramp:
+        for i in range(1, quarter + 1):
+            phase_rows.append((i / quarter, 0.0))
+            cyc.append(0)
+    for i in range(1, quarter + 1):
+        phase_rows.append((1.0, i / quarter))
+        cyc.append(1)
+    closed = []
+    for c in range(1, cycles + 1):
+        first = len(phase_rows) - 1
+        for i in range(1, half + 1):
+            phase_rows.append((1.0, 1.0 - 2.0 * i / half))
+            cyc.append(c)
+        for i in range(1, half + 1):
+            phase_rows.append((1.0, -1.0 + 2.0 * i / half))
+            cyc.append(c)
+        closed.append((first, len(phase_rows) - 1))
+    weights = np.array(phase_rows)
+    kappa = weights[:, :1] * mean[None, :] + weights[:, 1:] * amplitude[None, :]
+    del t
+    return CyclePath(kappa, np.array(cyc), np.arange(len(phase_rows)), tuple(closed))
+
+
+@dataclass(frozen=True)
+class History:
+    """Moments and tangents of n sections along a curvature history.
+
+    Attributes:
+        kappa: (steps + 1, n) [1/m]; moment: (steps + 1, n) [N m]; tangent: [N m^2].
+    """
+
+    kappa: FloatArray
+    moment: FloatArray
+    tangent: FloatArray
+
+
+def run_history(law: HysteresisLaw, kappa: FloatArray) -> History:
+    """Drive sections through the rows of ``kappa`` (row 0 must be 0: unbent), committing
+    every step. Returns moment and tangent at every row."""
+    steps, n = kappa.shape
+    state = law.initial_state(n)
+    moment = np.zeros((steps, n))
+    tangent = np.zeros((steps, n))
+    first = law.update(state, kappa[0])
+    moment[0], tangent[0], state = first.moment, first.tangent, first.state
+    for i in range(1, steps):
+        result = law.update(state, kappa[i])
+        moment[i], tangent[i], state = result.moment, result.tangent, result.state
+    return History(kappa, moment, tangent)
+
+
+def loop_energy(history: History, rows: tuple[int, int]) -> FloatArray:
+    """Energy dissipated per unit length in one closed cycle, the loop area ∮ M dkappa [J/m].
+
+    Trapezoidal rule on the committed states between ``rows`` (inclusive); the states are
+    exact at every row, so the error is that of the quadrature only, O(step^2).
+    """
+    a, b = rows
+    k = history.kappa[a : b + 1]
+    m = history.moment[a : b + 1]
+    return np.asarray(np.sum(0.5 * (m[1:] + m[:-1]) * np.diff(k, axis=0), axis=0), dtype=np.float64)
