@@ -41,12 +41,14 @@ from numpy.typing import NDArray
 
 from cablebend.errors import InputError
 from cablebend.geometry import FloatArray
-from cablebend.section import SectionLaw
+from cablebend.section import SectionLaw, WireSet
 
 IntArray = NDArray[np.int64]
 
 #: Initial depth of the per-contact stack of reversal points; grows on demand.
 STACK_DEPTH = 8
+#: A pressure below this fraction of the pressure at rest counts as vanished [-].
+PRESSURE_FLOOR = 1e-12
 #: Smallest 1 - u in the Mindlin derivative (2/3)(1 - u)^(-1/3): keeps the tangent finite.
 _TINY = 1e-300
 
@@ -151,15 +153,30 @@ class HysteresisLaw:
         self.c_grad = wires.gradient[idx]
         self.c_relief = wires.relief[idx]
         self.c_lever = wires.lever[idx]
-        self._plus = (wires.p0[idx], wires.p_slope[idx], wires.p_coef[idx], wires.p_break[idx])
+        self._plus = self._own_frozen(wires, idx)
         level_plus, level_minus = law.frozen_levels()
+        #: Own onsets of the monotonic law for kappa > 0 / kappa < 0 [1/m].
+        self.onset_plus = wires.onset[idx]
+        self.onset_minus = mirror.onset[idx]
+        #: Wires with no tension gradient (cos(phi) = 0): y never moves.
+        self.flat = wires.gradient[idx] == 0.0
         #: Tension increment a compliant wire keeps in gross slip for kappa > 0 / kappa < 0 [N].
         self.level_plus = level_plus[idx]
         self.level_minus = level_minus[idx]
         finite = np.concatenate([wires.onset[np.isfinite(wires.onset)], mirror.onset[np.isfinite(mirror.onset)], [0.0]])
         #: Search span for a branch's slip level [1/m].
         self._span = 2.0 * float(np.max(finite)) + 1.0
-        self._minus = (mirror.p0[idx], mirror.p_slope[idx], mirror.p_coef[idx], mirror.p_break[idx])
+        self._minus = self._own_frozen(mirror, idx)
+
+    @staticmethod
+    def _own_frozen(wires: WireSet, idx: IntArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """Pressure constants (p0, slope, coef, breaks) with the wire's own tension term frozen
+        at its own onset, as the outer layers' terms are at theirs: after gross slip the wire
+        keeps T_slip, "the last value of T_stick before the onset" (TC paper, after Eq. (13)).
+        Below the onset this is the pressure of the monotonic law unchanged."""
+        coef = np.concatenate([wires.p_coef[idx], wires.p_slope[idx][:, None]], axis=1)
+        breaks = np.concatenate([wires.p_break[idx], wires.onset[idx][:, None]], axis=1)
+        return wires.p0[idx], np.zeros(idx.size), coef, breaks
 
     # ------------------------------------------------------------------ state
     def initial_state(self, sections: int) -> SectionState:
@@ -295,18 +312,25 @@ class HysteresisLaw:
         return self._crossing(k0, k1, cols, g)
 
     def _level_reach(
-        self, k_r: FloatArray, cols: IntArray, offset: FloatArray, sense: FloatArray, level: FloatArray
+        self,
+        k_r: FloatArray,
+        cols: IntArray,
+        offset: FloatArray,
+        sense: FloatArray,
+        level: FloatArray,
+        h: FloatArray | None = None,
     ) -> FloatArray:
-        """Curvature beyond k_r (in ``sense``) where the full-slip branch value
-        offset + S kappa - sgn(S) F mu p(kappa) sense reaches ``level``; nan if never [1/m]."""
+        """Curvature beyond k_r (in ``sense``) where offset + S kappa - sgn(S) F mu p(kappa) h
+        reaches ``level``, with h = ``sense`` (full slip) unless given; nan if never [1/m]."""
         stick = self.c_stick[cols][:, None]
         mu_f = (self.mu * self.c_relief[cols] * self.c_sign[cols])[:, None]
         sign = (np.sign(self.c_stick[cols]) * sense)[:, None]
-        off, lev, sen = offset[:, None], level[:, None], sense[:, None]
+        off, lev = offset[:, None], level[:, None]
+        disp = (sense if h is None else h)[:, None]
 
         def g(kappa: FloatArray) -> FloatArray:
             p, _ = self._pressure(kappa, cols[:, None])
-            return np.asarray(sign * (off + stick * kappa - mu_f * p * sen - lev), dtype=np.float64)
+            return np.asarray(sign * (off + stick * kappa - mu_f * p * disp - lev), dtype=np.float64)
 
         far = k_r + sense * self._span
         root = self._crossing(k_r, far, cols, g)
@@ -314,11 +338,17 @@ class HysteresisLaw:
         return np.where(reached & np.isfinite(level), root, np.nan)
 
     def _pressure_return(self, k0: FloatArray, k1: FloatArray, cols: IntArray) -> FloatArray:
-        """Curvature in [k0, k1] where a vanished pressure becomes positive again [1/m]."""
+        """Curvature in [k0, k1] where a vanished pressure becomes positive again [1/m].
+
+        "Positive" means above PRESSURE_FLOOR times the pressure at rest: a pressure frozen
+        at exactly zero (a wire that slipped when its contact load vanished) is a plateau,
+        and the contact comes back where the plateau ends, not at its start.
+        """
+        floor = (PRESSURE_FLOOR * np.abs(self._plus[0][cols]))[:, None]
 
         def g(kappa: FloatArray) -> FloatArray:
             p, _ = self._pressure(kappa, cols[:, None])
-            return np.asarray(p, dtype=np.float64)
+            return np.asarray(p - floor, dtype=np.float64)
 
         return self._crossing(k0, k1, cols, g)
 
@@ -387,13 +417,13 @@ class HysteresisLaw:
 
         # 1. No pressure at the start: the wire is slack, it re-sticks (virgin contact) where
         #    the pressure returns inside the step, or stays as it is.
-        slack = mov & (state.pressure <= 0.0)
+        slack = mov & (state.pressure <= PRESSURE_FLOOR * np.abs(self._plus[0])[None, :])
         revive = np.zeros((n, c), dtype=bool)
         if slack.any():
             r, q = np.nonzero(slack)
             k_back = self._pressure_return(k0c[r, q], k1c[r, q], q)
             p_end, _ = self._pressure(k1c[r, q], q)
-            back = p_end > 0.0
+            back = p_end > PRESSURE_FLOOR * np.abs(self._plus[0][q])
             revive[r[back], q[back]] = True
             k_p = np.zeros((n, c))
             k_p[r, q] = k_back
@@ -464,17 +494,49 @@ class HysteresisLaw:
         with np.errstate(invalid="ignore"):
             delta1 = offset + stick_c * k1c - mu_f * p1 * h1
             slope1 = stick_c - mu_f * (dp1 * h1 + p1 * dh * dy1)
-        # 5. Gross slip on the envelope: locate the onset, freeze Delta T there.
+        # 5. Gross slip, located exactly inside the step, Delta T frozen there:
+        #    - on the envelope where |y| reaches 1;
+        #    - a pristine contact (monotonic from kappa = 0, never reversed) at its own onset of
+        #      the monotonic law, which also covers onsets set by the pressure or the wire's
+        #      own tension vanishing; it then keeps the monotonic law's frozen value exactly;
+        #    - a wire with no tension gradient (cos(phi) = 0, y never moves) where its
+        #      tension reaches its slip level in the sense of motion.
         new_slip = slip.copy()
-        onset = mov & stuck & ~on_branch & (np.abs(y1) >= 1.0)
+        level_d = np.where(d > 0.0, self.level_plus[None, :], self.level_minus[None, :])
+        own_d = np.where(d > 0.0, self.onset_plus[None, :], self.onset_minus[None, :])
+        pristine = stuck & (depth == 0) & (base == 0.0) & (kref == 0.0) & (branch_p == 0.0)
+        by_y = mov & stuck & ~on_branch & (np.abs(y1) >= 1.0)
+        by_own = mov & pristine & (d * k1c >= own_d)
+        toward = np.sign(self.c_stick)[None, :] * d
+        by_level = mov & stuck & ~pristine & self.flat[None, :] & (toward * (delta1 - level_d) >= 0.0)
+        onset = by_y | by_own | by_level
         if onset.any():
             r, q = np.nonzero(onset)
-            target = np.sign(y1[r, q])
-            k_star = self._slip_onset(start[r, q], k1c[r, q], q, base[r, q], kref[r, q], branch_p[r, q], target)
+            sense_rq = d[r, q]
+            far = np.full(r.size, np.inf)
+            k_y = far.copy()
+            yr = by_y[r, q]
+            if yr.any():
+                target = np.sign(y1[r, q][yr])
+                k_y[yr] = self._slip_onset(
+                    start[r, q][yr], k1c[r, q][yr], q[yr], base[r, q][yr], kref[r, q][yr], branch_p[r, q][yr], target
+                )
+            k_own = np.where(by_own[r, q], sense_rq * own_d[r, q], far * sense_rq)
+            k_lvl = far * sense_rq
+            lr = by_level[r, q]
+            if lr.any():
+                k_lvl[lr] = self._level_reach(
+                    start[r, q][lr], q[lr], offset[r, q][lr], sense_rq[lr], level_d[r, q][lr], h=h1[r, q][lr]
+                )
+            k_y = np.where(np.isfinite(k_y), k_y, far * sense_rq)
+            stack = np.stack([k_y, k_own, k_lvl], axis=1)
+            choice = np.argmin(stack * sense_rq[:, None], axis=1)
+            k_star = stack[np.arange(r.size), choice]
             p_star, _ = self._pressure(k_star, q)
+            formula = offset[r, q] + self.c_stick[q] * k_star - mu_f[0, q] * p_star * np.sign(y1[r, q])
             delta1 = delta1.copy()
-            delta1[r, q] = offset[r, q] + self.c_stick[q] * k_star - mu_f[0, q] * p_star * target
-            new_slip[r, q] = target.astype(np.int64)
+            delta1[r, q] = np.where(choice == 0, formula, level_d[r, q])
+            new_slip[r, q] = sense_rq.astype(np.int64)
         sliding = ~stuck  # in gross slip (or slack) in the sense of motion: tension kept
         delta1 = np.where(sliding, delta0, delta1)
         slipping = new_slip != 0

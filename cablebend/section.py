@@ -127,7 +127,7 @@ class SectionResult:
 
 
 @dataclass(frozen=True)
-class _Wires:
+class WireSet:
     """Flattened helical wires (layers 1 ... N) and their per-wire constants (SI)."""
 
     layer: np.ndarray  # layer index i [-]
@@ -239,7 +239,10 @@ class SectionLaw:
         """S_i(phi) = E A R sin(phi) cos^2(beta) and G_i(phi) = E A R cos^2(beta)|cos(phi)| [N m]."""
         lay = self.cable.layers[i]
         ear = lay.youngs_modulus * lay.wire_area * lay.lay_radius * math.cos(lay.lay_angle) ** 2
-        return ear * np.sin(phi), ear * np.abs(np.cos(phi))
+        cos = np.abs(np.cos(phi))
+        # A wire at 90 or 270 degrees has no tension gradient; cos rounds to ~1e-16 there.
+        cos = np.where(cos < 1e-12, 0.0, cos)
+        return ear * np.sin(phi), ear * cos
 
     def _local_onsets(self, i: int, phi: FloatArray) -> dict[int, FloatArray]:
         """Local-criterion onsets kappa_s of layers N ... i at the angles ``phi`` [1/m].
@@ -290,7 +293,7 @@ class SectionLaw:
             kappa_s = np.where(sin_psi > 1e-12, t_tilde * g / (ear * sin_psi), lam * t_tilde / ear)
         return self._tension_guard(kappa_s, float(t0[i]), s_i)
 
-    def _build_wires(self, mirror: float) -> _Wires:
+    def _build_wires(self, mirror: float) -> WireSet:
         cable = self.cable
         n_layers = cable.layer_count
         rows: dict[str, list[FloatArray]] = {
@@ -347,7 +350,7 @@ class SectionLaw:
             rows["relief"].append(np.full(size, ea * sin_beta * d_const / lay.lay_radius))
             rows["smear"].append(np.full(size, ea * sin_beta * dphi * d_const / lay.lay_radius))
         cat = {key: np.concatenate(val, axis=0) for key, val in rows.items()}
-        return _Wires(
+        return WireSet(
             layer=cat["layer"].astype(int),
             phi=cat["phi"],
             stick=cat["stick"],
@@ -416,7 +419,7 @@ class SectionLaw:
         return levels[0], levels[1]
 
     def _compliant_increments(
-        self, wr: _Wires, comp: np.ndarray, k_eff: FloatArray, stuck: np.ndarray
+        self, wr: WireSet, comp: np.ndarray, k_eff: FloatArray, stuck: np.ndarray
     ) -> tuple[FloatArray, FloatArray]:
         """TC tension increments of the compliant wires (Eqs. (14)–(18)) [N], [N m]."""
         mu = self.mu

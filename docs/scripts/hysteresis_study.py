@@ -1,0 +1,82 @@
+"""Measurements behind docs/hysteresis.md: convergence, shakedown, Masing, small-amplitude law.
+
+Run: python docs/scripts/hysteresis_study.py   (Cardinal, 26 % RTS, mu = 0.5)
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cablebend.conductor import load_conductor
+from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, run_history
+from cablebend.section import ModelOptions, SectionLaw
+
+MODELS = [
+    ("StS local", "sts", ModelOptions()),
+    ("StS cumulative", "sts", ModelOptions(slip_criterion="cumulative")),
+    ("TC paper", "tc", ModelOptions()),
+]
+AMPLITUDES = np.array([1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3])
+
+
+def law_for(model: str, options: ModelOptions) -> HysteresisLaw:
+    cable = load_conductor("cardinal").to_cable()
+    return HysteresisLaw(SectionLaw(cable, 0.26 * cable.rated_tensile_strength, 0.5, model, options))  # type: ignore[arg-type]
+
+
+def energies(law: HysteresisLaw, amplitudes: np.ndarray, points: int, cycles: int = 2) -> np.ndarray:
+    path = cycle_path(amplitudes, np.zeros_like(amplitudes), cycles, points)
+    history = run_history(law, path.kappa)
+    return np.array([loop_energy(history, rows) for rows in path.closed])
+
+
+def main() -> None:
+    print("## Energy convergence: |E(points)/E(12800) - 1|, cycle 2")
+    print("| model | points | " + " | ".join(f"K={a:g}" for a in AMPLITUDES) + " |")
+    print("|---|---|" + "---|" * AMPLITUDES.size)
+    for label, model, options in MODELS:
+        law = law_for(model, options)
+        reference = energies(law, AMPLITUDES, 12800)[-1]
+        for points in (100, 200, 400, 800, 1600):
+            e = energies(law, AMPLITUDES, points)[-1]
+            with np.errstate(invalid="ignore", divide="ignore"):
+                err = np.where(reference > 1e-12, np.abs(e / reference - 1.0), 0.0)
+            print(f"| {label} | {points} | " + " | ".join(f"{v:.1e}" for v in err) + " |")
+    print()
+    print("## Stabilised energy per cycle [J/m] and shakedown (max |peak M change| cycle 1->2, 2->3)")
+    for label, model, options in MODELS:
+        law = law_for(model, options)
+        path = cycle_path(AMPLITUDES, np.zeros_like(AMPLITUDES), 3, 800)
+        history = run_history(law, path.kappa)
+        peaks = np.array([history.moment[a : b + 1].max(axis=0) for a, b in path.closed])
+        change = np.abs(np.diff(peaks, axis=0)) / np.abs(peaks[-1])
+        e = loop_energy(history, path.closed[-1])
+        print(f"{label}: E = " + ", ".join(f"{v:.4g}" for v in e))
+        print(f"   peak change 1->2: {change[0].max():.1e}, 2->3: {change[1].max():.1e}")
+    print()
+    print("## Masing: max |M_branch - (M_r - 2 M_virgin((K - kappa)/2))| / M_peak on the first unloading")
+    for label, model, options in MODELS:
+        law = law_for(model, options)
+        out = []
+        for amp in AMPLITUDES:
+            path = cycle_path(np.array([amp]), np.zeros(1), 1, 1600)
+            history = run_history(law, path.kappa)
+            a, b = path.closed[0]
+            half = a + (b - a) // 2
+            k = history.kappa[a : half + 1, 0]
+            m = history.moment[a : half + 1, 0]
+            virgin = law.law.evaluate((amp - k) / 2.0).moment
+            masing = m[0] - 2.0 * virgin
+            out.append(np.max(np.abs(m - masing)) / np.abs(m[0]))
+        print(f"{label}: " + ", ".join(f"K={a:g}: {v:.2e}" for a, v in zip(AMPLITUDES, out, strict=True)))
+    print()
+    print("## Small amplitude: fitted exponent of E ~ K^n over 1e-5 ... 1e-4 (TC; StS has E = 0 there)")
+    law = law_for("tc", ModelOptions())
+    small = np.geomspace(1e-5, 1e-4, 6)
+    e = energies(law, small, 800)[-1]
+    slope = np.polyfit(np.log(small), np.log(e), 1)[0]
+    print(f"TC exponent {slope:.4f}; energies " + ", ".join(f"{v:.3e}" for v in e))
+
+
+if __name__ == "__main__":
+    main()
