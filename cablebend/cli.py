@@ -274,3 +274,139 @@ def validate(
         )
 
     _run(body)
+
+
+@app.command()
+def loop(
+    conductor: ConductorArg,
+    tension: Annotated[str, typer.Option("--tension", help="One tension: fraction of RTS (0.26) or force (39kN).")],
+    amplitude: Annotated[
+        float | None, typer.Option("--amplitude", help="Curvature amplitude K [1/m] of the cycles.")
+    ] = None,
+    mean: Annotated[float, typer.Option("--mean", help="Mean curvature [1/m].")] = 0.0,
+    cycles: Annotated[int, typer.Option("--cycles", help="Number of cycles.")] = 3,
+    points_per_cycle: Annotated[
+        int, typer.Option("--points-per-cycle", help="Curvature steps per cycle (multiple of 4).")
+    ] = 400,
+    history: Annotated[
+        Path | None,
+        typer.Option("--history", help="Curvature history file, one value [1/m] per line (instead of cycles)."),
+    ] = None,
+    mu: MuOpt = None,
+    model: ModelOpt = "tc",
+    slip_criterion: CriterionOpt = "local",
+    tc_reading: ReadingOpt = "paper",
+    pressure_form: PressureOpt = "balance",
+    ellipticity: EllipticityOpt = "approx",
+    mindlin: MindlinOpt = "one-body",
+    bearing_yield: YieldOpt = True,
+    phase_deg: PhaseOpt = None,
+    output: OutputOpt = None,
+    energy_out: Annotated[
+        Path | None, typer.Option("--energy-out", help="Write the energy per cycle (CSV) here.")
+    ] = None,
+    quiet: QuietOpt = False,
+) -> None:
+    """Moment-curvature hysteresis loops along cycles or an arbitrary curvature history.
+
+    Cycle 1 is mean -> mean+K -> mean-K -> mean+K, each later cycle mean+K -> mean-K -> mean+K;
+    the energy of a cycle is the area of its closed part [J/m].
+
+    Example: cablebend loop cardinal --tension 0.26 --amplitude 0.01 --cycles 3 --energy-out e.csv
+    """
+
+    def body() -> None:
+        start = time.perf_counter()
+        from cablebend.conductor import load_conductor
+        from cablebend.io import read_history, write_table
+        from cablebend.tables import check_cycle_options, loop_tables
+
+        desc = load_conductor(conductor)
+        cases = cases_for(desc, model, tension, mu)
+        options = model_options(
+            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg
+        )
+        if (amplitude is None) == (history is None):
+            raise InputError("give exactly one of --amplitude K or --history FILE")
+        path_values = None
+        if history is not None:
+            if energy_out is not None:
+                raise InputError("--energy-out needs cycles (--amplitude); a --history has no closed cycles")
+            path_values = read_history(history)
+        else:
+            assert amplitude is not None
+            if not (amplitude > 0.0 and math.isfinite(amplitude)):
+                raise InputError(f"--amplitude = {amplitude!r}: outside the allowed range (0, inf) 1/m")
+            if not math.isfinite(mean):
+                raise InputError(f"--mean = {mean!r}: must be a finite curvature [1/m]")
+            check_cycle_options(cycles, points_per_cycle)
+        import numpy as np
+
+        table, energy = loop_tables(
+            desc.to_cable(), cases, options, amplitude, mean, cycles, points_per_cycle,
+            None if path_values is None else np.array(path_values),
+        )  # fmt: skip
+        write_table(table, output, sys.stdout)
+        if energy_out is not None:
+            write_table(energy, energy_out, sys.stdout)
+        last = energy.data["energy_j_per_m"][-1] if energy.rows else None
+        summary = f", last cycle {last:.6g} J/m" if last is not None else ""
+        _say(
+            quiet,
+            f"cablebend loop: {desc.name}, {len(cases)} case(s), {table.rows} rows{summary} "
+            f"in {time.perf_counter() - start:.2f} s",
+        )
+
+    _run(body)
+
+
+@app.command()
+def damping(
+    conductor: ConductorArg,
+    tension: TensionOpt = "0.26",
+    amplitudes: Annotated[
+        str, typer.Option("--amplitudes", help="FROM:TO:COUNT log-spaced curvature amplitudes [1/m], or a list.")
+    ] = "1e-4:1e-1:30",
+    cycles: Annotated[int, typer.Option("--cycles", help="Cycles per amplitude; the last one is reported.")] = 3,
+    points_per_cycle: Annotated[
+        int, typer.Option("--points-per-cycle", help="Curvature steps per cycle (multiple of 4).")
+    ] = 400,
+    mu: MuOpt = None,
+    model: ModelOpt = "tc",
+    slip_criterion: CriterionOpt = "local",
+    tc_reading: ReadingOpt = "paper",
+    pressure_form: PressureOpt = "balance",
+    ellipticity: EllipticityOpt = "approx",
+    mindlin: MindlinOpt = "one-body",
+    bearing_yield: YieldOpt = True,
+    phase_deg: PhaseOpt = None,
+    output: OutputOpt = None,
+    quiet: QuietOpt = False,
+) -> None:
+    """Stabilised energy dissipated per cycle against curvature amplitude (self-damping).
+
+    Example: cablebend damping cardinal --tension 0.26 --amplitudes 1e-4:1e-1:30 --model both
+    """
+
+    def body() -> None:
+        start = time.perf_counter()
+        from cablebend.conductor import load_conductor
+        from cablebend.io import write_table
+        from cablebend.tables import check_cycle_options, damping_table, parse_amplitudes
+
+        desc = load_conductor(conductor)
+        cases = cases_for(desc, model, tension, mu)
+        options = model_options(
+            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg
+        )
+        values = parse_amplitudes(amplitudes)
+        check_cycle_options(cycles, points_per_cycle, minimum_cycles=2)
+        table = damping_table(desc.to_cable(), cases, options, values, cycles, points_per_cycle)
+        write_table(table, output, sys.stdout)
+        _say(
+            quiet,
+            f"cablebend damping: {desc.name}, {len(cases)} case(s) x {values.size} amplitudes "
+            f"in {time.perf_counter() - start:.2f} s",
+        )
+
+    _run(body)

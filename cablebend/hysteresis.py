@@ -47,6 +47,9 @@ IntArray = NDArray[np.int64]
 
 #: Initial depth of the per-contact stack of reversal points; grows on demand.
 STACK_DEPTH = 8
+#: Relative rounding floor of a loop-area sum (1600 terms of ~1e-16 relative error each,
+#: with a wide margin): smaller |energies| are elastic loops, reported as 0 [-].
+ENERGY_ROUNDING = 1e-11
 #: A pressure below this fraction of the pressure at rest counts as vanished [-].
 PRESSURE_FLOOR = 1e-12
 #: Smallest 1 - u in the Mindlin derivative (2/3)(1 - u)^(-1/3): keeps the tangent finite.
@@ -653,4 +656,9 @@ def loop_energy(history: History, rows: tuple[int, int]) -> FloatArray:
     a, b = rows
     k = history.kappa[a : b + 1]
     m = history.moment[a : b + 1]
-    return np.asarray(np.sum(0.5 * (m[1:] + m[:-1]) * np.diff(k, axis=0), axis=0), dtype=np.float64)
+    terms = 0.5 * (m[1:] + m[:-1]) * np.diff(k, axis=0)
+    energy = np.sum(terms, axis=0)
+    # An elastic loop has zero area; its computed sum is rounding noise of either sign.
+    # Below ENERGY_ROUNDING of the summed |terms| the energy is reported as 0 (never < 0).
+    floor = ENERGY_ROUNDING * np.sum(np.abs(terms), axis=0)
+    return np.asarray(np.where(np.abs(energy) <= floor, 0.0, energy), dtype=np.float64)

@@ -57,3 +57,32 @@ def write_table(table: Table, path: Path | None, stdout: TextIO) -> None:
     except BaseException:
         Path(temporary).unlink(missing_ok=True)
         raise
+
+
+def read_history(path: Path) -> list[float]:
+    """Curvatures from a text file, one per line [1/m]; blank lines and ``#`` comments skipped.
+
+    Raises:
+        InputError: unreadable file, a line that is not a finite number, or no value.
+    """
+    from cablebend.errors import InputError
+
+    try:
+        lines = Path(path).read_text(encoding="utf-8").splitlines()
+    except OSError as error:
+        raise InputError(f"--history = {str(path)!r}: cannot read the file ({error.strerror})") from None
+    values = []
+    for number, line in enumerate(lines, start=1):
+        text = line.split("#", 1)[0].strip()
+        if not text:
+            continue
+        try:
+            value = float(text)
+        except ValueError:
+            value = math.nan
+        if not math.isfinite(value):
+            raise InputError(f"{path}:{number}: {text!r} is not a finite curvature [1/m]")
+        values.append(value)
+    if not values:
+        raise InputError(f"--history = {str(path)!r}: the file holds no curvature")
+    return values

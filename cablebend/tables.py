@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -17,6 +18,9 @@ from cablebend.cases import Case
 from cablebend.errors import AnalysisError, InputError
 from cablebend.geometry import Cable
 from cablebend.section import ModelOptions, SectionLaw, log_grid
+
+if TYPE_CHECKING:
+    from cablebend.hysteresis import HysteresisLaw
 
 KEY_COLUMNS = ("model", "tension_n", "tension_rts", "mu")
 
@@ -191,3 +195,155 @@ def show_table(cable: Cable, cases: Sequence[Case], options: ModelOptions) -> Ta
                 ei_initial_n_m2=initial,
             )
     return table
+
+
+LOOP_COLUMNS = (*KEY_COLUMNS, "cycle", "step", "curvature_1_per_m", "moment_n_m", "ei_tangent_n_m2")
+ENERGY_COLUMNS = (
+    *KEY_COLUMNS,
+    "cycle",
+    "amplitude_1_per_m",
+    "mean_curvature_1_per_m",
+    "energy_j_per_m",
+    "peak_moment_n_m",
+)
+DAMPING_COLUMNS = (
+    *KEY_COLUMNS,
+    "amplitude_1_per_m",
+    "cycles",
+    "energy_j_per_m",
+    "energy_change_last_cycle",
+)
+
+#: Default steps per full cycle of ``loop`` and ``damping``: the loop energy is then within
+#: 3e-4 of its converged value for every model and amplitude (docs/hysteresis.md).
+POINTS_PER_CYCLE = 400
+
+
+def check_cycle_options(cycles: int, points_per_cycle: int, minimum_cycles: int = 1) -> None:
+    """Validate ``--cycles`` and ``--points-per-cycle``; raises InputError."""
+    if cycles < minimum_cycles:
+        raise InputError(f"--cycles = {cycles!r}: outside the allowed range [{minimum_cycles}, inf)")
+    if points_per_cycle < 8 or points_per_cycle % 4:
+        raise InputError(f"--points-per-cycle = {points_per_cycle!r}: must be a multiple of 4, at least 8")
+
+
+def _finite(values: np.ndarray, case: Case, what: str) -> None:
+    bad = ~np.isfinite(values)
+    if bad.any():
+        raise AnalysisError(
+            f"{case.model} at {case.tension:g} N, mu = {case.mu:g}: non-finite {what}; "
+            "reduce the amplitude or report the conductor file"
+        )
+
+
+def _hysteresis(cable: Cable, case: Case, options: ModelOptions) -> HysteresisLaw:
+    from cablebend.hysteresis import HysteresisLaw
+
+    return HysteresisLaw(_law(cable, case, options))
+
+
+def loop_tables(
+    cable: Cable,
+    cases: Sequence[Case],
+    options: ModelOptions,
+    amplitude: float | None,
+    mean: float = 0.0,
+    cycles: int = 3,
+    points_per_cycle: int = POINTS_PER_CYCLE,
+    history: np.ndarray | None = None,
+) -> tuple[Table, Table]:
+    """Moment–curvature loops (and their energy per cycle) for every case.
+
+    Either a cyclic path (``amplitude``, ``mean``, ``cycles``, ``points_per_cycle``; see
+    hysteresis.cycle_path) or an arbitrary ``history`` of curvatures, started from kappa = 0.
+    """
+    from cablebend.hysteresis import cycle_path, loop_energy, run_history
+
+    table = Table(LOOP_COLUMNS)
+    energy = Table(ENERGY_COLUMNS)
+    if history is not None:
+        kappa = np.concatenate([[0.0], np.asarray(history, dtype=np.float64)])[:, None]
+        cycle = np.zeros(kappa.shape[0], dtype=int)
+        closed: tuple[tuple[int, int], ...] = ()
+    else:
+        assert amplitude is not None
+        path = cycle_path(np.array([amplitude]), np.array([mean]), cycles, points_per_cycle)
+        kappa, cycle, closed = path.kappa, path.cycle, path.closed
+    steps = np.arange(kappa.shape[0])
+    for case in cases:
+        result = run_history(_hysteresis(cable, case, options), kappa)
+        _finite(result.moment, case, "moment")
+        _finite(result.tangent, case, "tangent")
+        table.extend(
+            **_keys(case),
+            cycle=cycle,
+            step=steps,
+            curvature_1_per_m=kappa[:, 0],
+            moment_n_m=result.moment[:, 0],
+            ei_tangent_n_m2=result.tangent[:, 0],
+        )
+        for number, rows in enumerate(closed, start=1):
+            e = float(loop_energy(result, rows)[0])
+            peak = float(np.max(result.moment[rows[0] : rows[1] + 1, 0]))
+            energy.extend(
+                **_keys(case),
+                cycle=number,
+                amplitude_1_per_m=amplitude,
+                mean_curvature_1_per_m=mean,
+                energy_j_per_m=e,
+                peak_moment_n_m=peak,
+            )
+    return table, energy
+
+
+def damping_table(
+    cable: Cable,
+    cases: Sequence[Case],
+    options: ModelOptions,
+    amplitudes: np.ndarray,
+    cycles: int = 3,
+    points_per_cycle: int = POINTS_PER_CYCLE,
+) -> Table:
+    """Energy dissipated per cycle (last of ``cycles``) against curvature amplitude.
+
+    All amplitudes run at once, one section each (the state is vectorised over sections).
+    """
+    from cablebend.hysteresis import cycle_path, loop_energy, run_history
+
+    table = Table(DAMPING_COLUMNS)
+    path = cycle_path(amplitudes, np.zeros_like(amplitudes), cycles, points_per_cycle)
+    for case in cases:
+        result = run_history(_hysteresis(cable, case, options), path.kappa)
+        _finite(result.moment, case, "moment")
+        last = loop_energy(result, path.closed[-1])
+        before = loop_energy(result, path.closed[-2])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            change = np.where(before > 0.0, np.abs(last / before - 1.0), 0.0)
+        table.extend(
+            **_keys(case),
+            amplitude_1_per_m=amplitudes,
+            cycles=cycles,
+            energy_j_per_m=last,
+            energy_change_last_cycle=change,
+        )
+    return table
+
+
+def parse_amplitudes(text: str) -> np.ndarray:
+    """``FROM:TO:COUNT`` (log-spaced, inclusive) or a comma list of amplitudes [1/m]."""
+    try:
+        if ":" in text:
+            start, stop, count = text.split(":")
+            lo, hi, n = float(start), float(stop), int(count)
+            if not (0.0 < lo < hi and math.isfinite(hi) and n >= 2):
+                raise ValueError
+            return np.geomspace(lo, hi, n)
+        values = np.array([float(v) for v in text.split(",")])
+        if values.size == 0 or not np.all(np.isfinite(values) & (values > 0.0)):
+            raise ValueError
+        return values
+    except ValueError:
+        raise InputError(
+            f"--amplitudes = {text!r}: expected FROM:TO:COUNT with 0 < FROM < TO and COUNT >= 2, "
+            "or a comma list of positive curvatures [1/m]"
+        ) from None

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import io
+import itertools
 import os
 import subprocess
 import sys
@@ -191,7 +192,7 @@ def test_low_tension_paper_reading_warns_on_stderr() -> None:
     assert len(rows(out)) == 3
 
 
-@pytest.mark.parametrize("command", ["ei", "show", "conductors", "validate"])
+@pytest.mark.parametrize("command", ["ei", "show", "conductors", "validate", "loop", "damping"])
 def test_every_command_help_has_an_example(command: str) -> None:
     code, out, _ = run(command, "--help")
     assert code == 0
@@ -242,3 +243,106 @@ def test_analysis_failure_exit_1_and_no_file(tmp_path: Path, monkeypatch: pytest
     assert "non-finite tangent at curvature" in err
     assert "narrow --kappa-min/--kappa-max" in err
     assert not target.exists()
+
+
+# ------------------------------------------------------------------ loop, damping
+def test_loop_csv_and_energy_file(tmp_path: Path) -> None:
+    from cablebend.tables import ENERGY_COLUMNS, LOOP_COLUMNS
+
+    energy = tmp_path / "e.csv"
+    code, out, err = run("loop", "cardinal", "--tension", "0.26", "--amplitude", "0.01", "--cycles", "3",
+                         "--energy-out", str(energy))  # fmt: skip
+    assert code == 0, err
+    table = rows(out)
+    assert list(table[0]) == list(LOOP_COLUMNS)
+    assert len(table) == 1 + 100 + 3 * 400
+    assert [r["cycle"] for r in table[:2]] == ["0", "1"]
+    e = rows(energy.read_text(encoding="utf-8"))
+    assert list(e[0]) == list(ENERGY_COLUMNS)
+    assert [r["cycle"] for r in e] == ["1", "2", "3"]
+    values = [float(r["energy_j_per_m"]) for r in e]
+    assert values[1] == pytest.approx(values[2], rel=1e-12)
+    assert all(v > 0.0 for v in values)
+    assert "last cycle" in err
+
+
+def test_loop_first_loading_rows_equal_ei() -> None:
+    code, out, _ = run(
+        "loop", "petunia", "--tension", "0.18", "--amplitude", "0.05", "--cycles", "1", "--model", "sts", "-q"
+    )
+    assert code == 0
+    first = [r for r in rows(out) if r["cycle"] in ("0", "1")][:101]
+    kappa = np.array([float(r["curvature_1_per_m"]) for r in first])
+    from cablebend.conductor import load_conductor
+
+    cable = load_conductor("petunia").to_cable()
+    law = SectionLaw(cable, 0.18 * cable.rated_tensile_strength, 0.5, "sts", ModelOptions())
+    expected = law.evaluate(kappa).moment
+    assert np.allclose([float(r["moment_n_m"]) for r in first], expected, rtol=1e-12, atol=1e-12)
+
+
+def test_loop_history_file(tmp_path: Path) -> None:
+    history = tmp_path / "h.txt"
+    history.write_text("# curvature history\n0.01\n-0.005\n\n0.02  # peak\n", encoding="utf-8")
+    code, out, _ = run("loop", "cardinal", "--tension", "0.26", "--history", str(history), "-q")
+    assert code == 0
+    table = rows(out)
+    assert [float(r["curvature_1_per_m"]) for r in table] == [0.0, 0.01, -0.005, 0.02]
+
+
+def test_damping_table() -> None:
+    from cablebend.tables import DAMPING_COLUMNS
+
+    code, out, _ = run(
+        "damping", "cardinal", "--tension", "0.26", "--amplitudes", "1e-4:1e-2:5", "--model", "both", "-q"
+    )
+    assert code == 0
+    table = rows(out)
+    assert list(table[0]) == list(DAMPING_COLUMNS)
+    assert [r["model"] for r in table] == ["sts"] * 5 + ["tc"] * 5
+    tc = [float(r["energy_j_per_m"]) for r in table if r["model"] == "tc"]
+    assert all(b > a for a, b in itertools.pairwise(tc))
+    assert all(float(r["energy_change_last_cycle"]) < 1e-9 for r in table)
+
+
+LOOP_BAD = [
+    (["--amplitude", "0"], "--amplitude = 0.0: outside the allowed range (0, inf) 1/m"),
+    (["--amplitude", "0.01", "--points-per-cycle", "30"], "--points-per-cycle = 30: must be a multiple of 4"),
+    (["--amplitude", "0.01", "--cycles", "0"], "--cycles = 0: outside the allowed range [1, inf)"),
+    (["--amplitude", "0.01", "--tc-reading", "compatible"], "hysteresis is defined for the paper reading only"),
+    ([], "give exactly one of --amplitude K or --history FILE"),
+    (["--amplitude", "0.01", "--tension", "0.1,0.2"], None),
+]
+
+
+@pytest.mark.parametrize(("extra", "message"), LOOP_BAD)
+def test_loop_bad_input_exit_2(tmp_path: Path, extra: list[str], message: str | None) -> None:
+    target = tmp_path / "loop.csv"
+    args = ["loop", "cardinal", *(["--tension", "0.26"] if "--tension" not in extra else []), *extra, "-o", str(target)]
+    code, _out, err = run(*args)
+    if message is None:  # several tensions are allowed: one loop per case
+        assert code == 0
+        return
+    assert code == 2
+    assert message in err
+    assert not target.exists()
+
+
+def test_loop_bad_history_and_energy_out(tmp_path: Path) -> None:
+    history = tmp_path / "h.txt"
+    history.write_text("0.01\nabc\n", encoding="utf-8")
+    code, _, err = run("loop", "cardinal", "--tension", "0.26", "--history", str(history))
+    assert code == 2
+    assert f"{history}:2: 'abc' is not a finite curvature" in err
+    history.write_text("0.01\n", encoding="utf-8")
+    code, _, err = run(
+        "loop", "cardinal", "--tension", "0.26", "--history", str(history), "--energy-out", str(tmp_path / "e.csv")
+    )
+    assert code == 2
+    assert "--energy-out needs cycles" in err
+
+
+def test_damping_bad_amplitudes() -> None:
+    code, _, err = run("damping", "cardinal", "--amplitudes", "1e-2:1e-4:5")
+    assert code == 2
+    assert "--amplitudes = '1e-2:1e-4:5'" in err

@@ -1,0 +1,252 @@
+"""Path-dependent section state: first loading, shakedown, symmetry, Masing, memory, energy."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from support import shipped_cable
+
+from cablebend.errors import InputError
+from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, run_history
+from cablebend.section import ModelOptions, SectionLaw
+from cablebend.tables import POINTS_PER_CYCLE
+
+#: Values computed two ways in floating point (sums over ~60 wires).
+ROUNDING_RTOL = 1e-11
+#: The issue's bound for "the first-loading branch equals ei": 0.1 %.
+FIRST_LOADING_RTOL = 1e-3
+#: Default points per cycle must converge the loop energy to 0.1 %.
+ENERGY_CONVERGENCE_RTOL = 1e-3
+#: Mindlin: energy per cycle ~ amplitude^3 at small amplitude; asserted 3 +- 0.1.
+MINDLIN_EXPONENT_ATOL = 0.1
+
+MODELS = [
+    ("sts", ModelOptions()),
+    ("sts", ModelOptions(slip_criterion="cumulative")),
+    ("tc", ModelOptions()),
+]
+IDS = ["sts-local", "sts-cumulative", "tc"]
+
+
+def hysteresis(name: str = "cardinal", fraction: float = 0.26, mu: float = 0.5, model: str = "tc",
+               options: ModelOptions | None = None) -> HysteresisLaw:  # fmt: skip
+    cable = shipped_cable(name)
+    return HysteresisLaw(SectionLaw(cable, fraction * cable.rated_tensile_strength, mu, model, options))  # type: ignore[arg-type]
+
+
+def cycles(law: HysteresisLaw, amplitudes: np.ndarray, count: int = 3, points: int = POINTS_PER_CYCLE):  # type: ignore[no-untyped-def]
+    path = cycle_path(amplitudes, np.zeros_like(amplitudes), count, points)
+    return path, run_history(law, path.kappa)
+
+
+@pytest.mark.parametrize("name", ["cardinal", "petunia", "s32"])
+@pytest.mark.parametrize(("model", "options"), MODELS, ids=IDS)
+def test_first_loading_branch_equals_ei_in_both_senses(name: str, model: str, options: ModelOptions) -> None:
+    law = hysteresis(name, model=model, options=options)
+    kappa = np.linspace(0.0, 0.3, 601)
+    for sense in (1.0, -1.0):
+        result = run_history(law, (sense * kappa)[:, None])
+        reference = law.law.evaluate(sense * kappa)
+        assert np.allclose(
+            result.moment[:, 0],
+            reference.moment,
+            rtol=0.0,
+            atol=FIRST_LOADING_RTOL * 1e-3 * np.abs(reference.moment).max(),
+        )
+        stuck = kappa < 0.99 * law.law.first_slip_curvature
+        assert np.allclose(result.tangent[stuck, 0], reference.ei_tangent[stuck], rtol=ROUNDING_RTOL)
+
+
+@pytest.mark.parametrize("criterion", ["local", "cumulative"])
+def test_sts_below_first_slip_is_elastic_line_of_slope_ei_max(criterion: str) -> None:
+    law = hysteresis(model="sts", options=ModelOptions(slip_criterion=criterion))
+    amplitude = 0.9 * law.law.first_slip_curvature
+    path, result = cycles(law, np.array([amplitude]))
+    expected = law.law.ei_max * path.kappa[:, 0]
+    # Rounding accumulates in the wire tensions, so it is bounded relative to the peak moment.
+    assert np.allclose(result.moment[:, 0], expected, rtol=0.0, atol=ROUNDING_RTOL * np.abs(expected).max())
+    assert np.allclose(result.tangent[:, 0], law.law.ei_max, rtol=ROUNDING_RTOL)
+    energy = loop_energy(result, path.closed[-1])[0]
+    peak = law.law.ei_max * amplitude * amplitude
+    assert 0.0 <= energy <= 1e-9 * peak
+
+
+@pytest.mark.parametrize(("model", "options"), MODELS, ids=IDS)
+def test_loops_shake_down_close_and_are_odd_symmetric(model: str, options: ModelOptions) -> None:
+    law = hysteresis(model=model, options=options)
+    amplitudes = np.array([0.01, 0.03, 0.1])
+    path, result = cycles(law, amplitudes, count=4)
+    peaks = np.array([result.moment[a : b + 1].max(axis=0) for a, b in path.closed])
+    # Shakedown: cycles 2, 3, 4 repeat to rounding (cycle 1 may differ).
+    assert np.allclose(peaks[1:], peaks[-1], rtol=ROUNDING_RTOL, atol=0.0)
+    a, b = path.closed[-1]
+    m = result.moment[a : b + 1]
+    assert np.allclose(m[0], m[-1], rtol=ROUNDING_RTOL)  # closed
+    half = (b - a) // 2
+    down, up = m[: half + 1], m[half:]
+    assert np.allclose(down, -up, rtol=0.0, atol=1e-10 * np.abs(m).max())  # M(-kappa) = -M(kappa)
+    energy = loop_energy(result, path.closed[-1])
+    assert np.all(energy > 0.0)
+    assert np.all(np.diff(energy) > 0.0)
+
+
+@pytest.mark.parametrize(("model", "options"), MODELS, ids=IDS)
+def test_results_do_not_depend_on_the_step_size(model: str, options: ModelOptions) -> None:
+    """Slip onsets are located exactly inside a step: coarse and fine paths agree at shared points."""
+    law = hysteresis(model=model, options=options)
+    amplitudes = np.array([0.003, 0.02, 0.1, 0.3])
+    coarse = cycle_path(amplitudes, np.zeros(4), 2, 8)
+    fine = cycle_path(amplitudes, np.zeros(4), 2, 800)
+    m_coarse = run_history(law, coarse.kappa).moment
+    m_fine = run_history(law, fine.kappa).moment[::100]
+    assert np.allclose(m_coarse, m_fine, rtol=0.0, atol=1e-12 * np.abs(m_fine).max())
+
+
+@pytest.mark.parametrize(("model", "options"), MODELS, ids=IDS)
+def test_default_points_per_cycle_converge_energy_to_a_tenth_of_a_percent(model: str, options: ModelOptions) -> None:
+    law = hysteresis(model=model, options=options)
+    amplitudes = np.array([0.01, 0.03, 0.1, 0.3])
+    path, result = cycles(law, amplitudes, count=2)
+    fine_path, fine = cycles(law, amplitudes, count=2, points=8 * POINTS_PER_CYCLE)
+    coarse_e = loop_energy(result, path.closed[-1])
+    fine_e = loop_energy(fine, fine_path.closed[-1])
+    assert np.allclose(coarse_e, fine_e, rtol=ENERGY_CONVERGENCE_RTOL, atol=0.0)
+
+
+def test_tc_small_amplitude_energy_grows_as_amplitude_cubed() -> None:
+    """Mindlin micro-slip: E ~ K^3 over a decade well below first slip; StS dissipates nothing there."""
+    law = hysteresis()
+    amplitudes = np.geomspace(1e-5, 1e-4, 6)
+    assert amplitudes[-1] < 0.05 * law.law.first_slip_curvature
+    path, result = cycles(law, amplitudes, count=2)
+    energy = loop_energy(result, path.closed[-1])
+    exponent = np.polyfit(np.log(amplitudes), np.log(energy), 1)[0]
+    assert exponent == pytest.approx(3.0, abs=MINDLIN_EXPONENT_ATOL)
+    sts_path, sts = cycles(hysteresis(model="sts"), amplitudes, count=2)
+    assert np.all(loop_energy(sts, sts_path.closed[-1]) == 0.0)
+
+
+def masing_departure(law: HysteresisLaw, amplitude: float) -> float:
+    path = cycle_path(np.array([amplitude]), np.zeros(1), 1, 1600)
+    result = run_history(law, path.kappa)
+    a, b = path.closed[0]
+    half = a + (b - a) // 2
+    kappa = result.kappa[a : half + 1, 0]
+    moment = result.moment[a : half + 1, 0]
+    virgin = law.law.evaluate((amplitude - kappa) / 2.0).moment
+    return float(np.max(np.abs(moment - (moment[0] - 2.0 * virgin))) / abs(moment[0]))
+
+
+def test_masing_rule_measured_departures() -> None:
+    """Masing (reversal branch = virgin curve scaled by two) holds only for equal, fixed slip
+    limits. Measured (docs/hysteresis.md): exact for StS below first slip and nearly so for TC
+    at small amplitude; about 1 % for the cumulative criterion (notes §8); up to tens of %
+    for the local criterion and TC at large amplitude (unequal limits in the two senses)."""
+    below = 0.5 * hysteresis(model="sts").law.first_slip_curvature
+    assert masing_departure(hysteresis(model="sts"), below) < 1e-12
+    assert masing_departure(hysteresis(), 1e-3) < 1e-4
+    cumulative = hysteresis(model="sts", options=ModelOptions(slip_criterion="cumulative"))
+    for amplitude in (0.01, 0.03, 0.1):
+        assert 1e-3 < masing_departure(cumulative, amplitude) < 0.015
+    assert masing_departure(hysteresis(model="sts"), 0.1) > 0.1
+    assert masing_departure(hysteresis(), 0.1) > 0.1
+
+
+@pytest.mark.parametrize(("model", "options"), MODELS, ids=IDS)
+def test_nested_reversal_closes_on_return_to_the_outer_branch(model: str, options: ModelOptions) -> None:
+    """Masing memory: an inner loop (a -> b -> a) inside the reloading branch -K -> +K leaves no trace."""
+    law = hysteresis(model=model, options=options)
+    k_amp, a, b = 0.03, 0.01, -0.004
+    down = np.linspace(k_amp, -k_amp, 61)
+    up_to_a = np.linspace(-k_amp, a, 41)[1:]
+    inner = np.concatenate([np.linspace(a, b, 15)[1:], np.linspace(b, a, 15)[1:]])
+    rest = np.linspace(a, k_amp, 21)[1:]
+    start = np.linspace(0.0, k_amp, 31)
+    plain = np.concatenate([start, down[1:], up_to_a, rest])
+    nested = np.concatenate([start, down[1:], up_to_a, inner, rest])
+    m_plain = run_history(law, plain[:, None]).moment[:, 0]
+    m_nested = run_history(law, nested[:, None]).moment[:, 0]
+    assert np.allclose(m_nested[-rest.size :], m_plain[-rest.size :], rtol=0.0, atol=1e-10 * np.abs(m_plain).max())
+    inner_energy = np.sum(0.5 * (m_nested[1:] + m_nested[:-1]) * np.diff(nested))
+    assert inner_energy > 0.0
+
+
+@pytest.mark.parametrize(("model", "options"), MODELS, ids=IDS)
+def test_trial_update_does_not_touch_the_committed_state(model: str, options: ModelOptions) -> None:
+    law = hysteresis(model=model, options=options)
+    state = law.initial_state(5)
+    for kappa in (0.02, -0.01, 0.015):
+        state = law.update(state, np.full(5, kappa) * np.linspace(0.5, 1.5, 5)).state
+    snapshot = {name: np.copy(getattr(state, name)) for name in state.__dataclass_fields__}
+    target = np.linspace(-0.03, 0.05, 5)
+    first = law.update(state, target)
+    second = law.update(state, target)
+    assert np.array_equal(first.moment, second.moment)
+    assert np.array_equal(first.tangent, second.tangent)
+    for name, value in snapshot.items():
+        assert np.array_equal(getattr(state, name), value), name
+
+
+@pytest.mark.parametrize(("model", "options"), MODELS, ids=IDS)
+def test_sections_are_independent_when_vectorised(model: str, options: ModelOptions) -> None:
+    law = hysteresis(model=model, options=options)
+    amplitudes = np.array([0.002, 0.02, 0.2])
+    path = cycle_path(amplitudes, np.zeros(3), 2, 40)
+    together = run_history(law, path.kappa).moment
+    for j in range(3):
+        alone = run_history(law, path.kappa[:, j : j + 1]).moment[:, 0]
+        # Same arithmetic per section; only the BLAS summation order of M may differ.
+        assert np.allclose(together[:, j], alone, rtol=0.0, atol=ROUNDING_RTOL * np.abs(alone).max())
+
+
+def test_compatible_reading_has_no_hysteresis_law() -> None:
+    cable = shipped_cable("cardinal")
+    law = SectionLaw(cable, 39e3, 0.5, "tc", ModelOptions(tc_reading="compatible"))
+    with pytest.raises(InputError, match="paper reading only"):
+        HysteresisLaw(law)
+
+
+def test_frictionless_section_is_linear_ei_min() -> None:
+    law = hysteresis(mu=0.0)
+    path, result = cycles(law, np.array([0.01, 0.1]), count=2, points=40)
+    expected = law.law.ei_min * path.kappa
+    assert np.allclose(result.moment, expected, rtol=0.0, atol=ROUNDING_RTOL * np.abs(expected).max())
+
+
+#: Legs of an arbitrary history are subdivided into this many steps, so that the trapezoidal
+#: loop area is accurate to ~1e-4 of the summed |M dkappa| (O(h^2), h <= 0.6/50 1/m).
+SUBSTEPS = 50
+#: Quadrature bound on a work that is >= 0 in exact arithmetic (see SUBSTEPS).
+QUADRATURE_ATOL_REL = 1e-3
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    name=st.sampled_from(["cardinal", "petunia", "s32"]),
+    which=st.sampled_from(range(len(MODELS))),
+    fraction=st.floats(min_value=0.05, max_value=0.6),
+    mu=st.floats(min_value=0.05, max_value=3.0),
+    history=st.lists(st.floats(min_value=-0.3, max_value=0.3), min_size=1, max_size=12),
+)
+def test_property_any_history_is_finite_and_repeated_paths_dissipate(
+    name: str, which: int, fraction: float, mu: float, history: list[float]
+) -> None:
+    """Arbitrary histories: no NaN; a closed path (0 -> history -> 0) repeated shakes down to
+    a cycle (pass 3 repeats pass 2) whose work, the dissipated energy, is >= 0."""
+    model, options = MODELS[which]
+    law = hysteresis(name, fraction, mu, model, options)
+    corners = np.concatenate([[0.0], history, [0.0]])
+    legs = [np.linspace(corners[i], corners[i + 1], SUBSTEPS, endpoint=False) for i in range(corners.size - 1)]
+    one = np.concatenate([*legs, [0.0]])
+    n = one.size - 1
+    path = np.concatenate([one, one[1:], one[1:]])
+    result = run_history(law, path[:, None])
+    assert np.all(np.isfinite(result.moment))
+    assert np.all(np.isfinite(result.tangent))
+    m = result.moment[:, 0]
+    second, third = slice(n, 2 * n + 1), slice(2 * n, 3 * n + 1)
+    assert np.allclose(m[third], m[second], rtol=0.0, atol=1e-9 * np.abs(m).max() + 1e-12)
+    terms = 0.5 * (m[third][1:] + m[third][:-1]) * np.diff(path[third])
+    assert np.sum(terms) >= -QUADRATURE_ATOL_REL * np.sum(np.abs(terms))
