@@ -462,7 +462,10 @@ class HysteresisLaw:
             with np.errstate(invalid="ignore"):
                 calibrated = np.where(np.isfinite(span), self.c_grad[q] * span / (2.0 * self.mu), 0.0)
             branch_p = branch_p.copy()
-            branch_p[r, q] = np.where(span == 0.0, 1e-300, calibrated)
+            # Where the wire never slips in that sense, normalise by the pressure at the
+            # re-stick: a constant keeps y monotone in kappa along the branch (Masing memory).
+            fallback = np.maximum(state.pressure[r, q], 1e-300)
+            branch_p[r, q] = np.where(span == 0.0, 1e-300, np.where(calibrated > 0.0, calibrated, fallback))
         stuck = slip == 0
         # 3. A stuck contact that changes sense pushes its reversal point.
         was = state.direction[:, None]

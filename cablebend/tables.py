@@ -236,6 +236,20 @@ def _finite(values: np.ndarray, case: Case, what: str) -> None:
         )
 
 
+def _check_energy(energy: np.ndarray, amplitudes: np.ndarray, case: Case) -> None:
+    """A closed loop must dissipate (E >= 0); raises AnalysisError naming the first offender."""
+    bad = energy < 0.0
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise AnalysisError(
+            f"{case.model} at {case.tension_rts:.4g} RTS, mu = {case.mu:g}: the loop at amplitude "
+            f"{float(amplitudes[i]):g} 1/m dissipates a negative energy ({float(energy[i]):.4g} J/m): "
+            "in the TC paper reading, wires whose Mindlin relief exceeds their stick increment "
+            "generate energy in gross slip (docs/hysteresis.md, 'Negative dissipation'); use "
+            "--model sts, a lower --mu, a higher --tension or a smaller amplitude"
+        )
+
+
 def _hysteresis(cable: Cable, case: Case, options: ModelOptions) -> HysteresisLaw:
     from cablebend.hysteresis import HysteresisLaw
 
@@ -284,6 +298,7 @@ def loop_tables(
         )
         for number, rows in enumerate(closed, start=1):
             e = float(loop_energy(result, rows)[0])
+            _check_energy(np.array([e]), np.array([amplitude]), case)
             peak = float(np.max(result.moment[rows[0] : rows[1] + 1, 0]))
             energy.extend(
                 **_keys(case),
@@ -317,6 +332,7 @@ def damping_table(
         _finite(result.moment, case, "moment")
         last = loop_energy(result, path.closed[-1])
         before = loop_energy(result, path.closed[-2])
+        _check_energy(last, amplitudes, case)
         with np.errstate(divide="ignore", invalid="ignore"):
             change = np.where(before > 0.0, np.abs(last / before - 1.0), 0.0)
         table.extend(

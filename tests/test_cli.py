@@ -346,3 +346,15 @@ def test_damping_bad_amplitudes() -> None:
     code, _, err = run("damping", "cardinal", "--amplitudes", "1e-2:1e-4:5")
     assert code == 2
     assert "--amplitudes = '1e-2:1e-4:5'" in err
+
+
+def test_damping_negative_dissipation_is_an_analysis_failure(tmp_path: Path) -> None:
+    target = tmp_path / "d.csv"
+    code, out, err = run(
+        "damping", "petunia", "--tension", "0.05", "--mu", "1", "--amplitudes", "1e-3:1e-1:10", "-o", str(target)
+    )
+    assert code == 1
+    assert out == ""
+    assert "dissipates a negative energy" in err
+    assert "use --model sts" in err
+    assert not target.exists()

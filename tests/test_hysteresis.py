@@ -234,7 +234,10 @@ def test_property_any_history_is_finite_and_repeated_paths_dissipate(
     name: str, which: int, fraction: float, mu: float, history: list[float]
 ) -> None:
     """Arbitrary histories: no NaN; a closed path (0 -> history -> 0) repeated shakes down to
-    a cycle (pass 3 repeats pass 2) whose work, the dissipated energy, is >= 0."""
+    a cycle (pass 3 repeats pass 2) in which every wire dissipates (work >= 0) — except, in
+    the TC paper reading, the "inverted" wires whose slip level in the + sense lies on the
+    wrong side of the one in the - sense (relief larger than the stick increment): they are
+    energy sources (docs/hysteresis.md, "Negative dissipation")."""
     model, options = MODELS[which]
     law = hysteresis(name, fraction, mu, model, options)
     corners = np.concatenate([[0.0], history, [0.0]])
@@ -242,11 +245,48 @@ def test_property_any_history_is_finite_and_repeated_paths_dissipate(
     one = np.concatenate([*legs, [0.0]])
     n = one.size - 1
     path = np.concatenate([one, one[1:], one[1:]])
-    result = run_history(law, path[:, None])
-    assert np.all(np.isfinite(result.moment))
-    assert np.all(np.isfinite(result.tangent))
-    m = result.moment[:, 0]
+    state = law.initial_state(1)
+    deltas, moments = [], []
+    for kappa in path:
+        update = law.update(state, np.array([kappa]))
+        state = update.state
+        assert np.all(np.isfinite(update.tangent))
+        deltas.append(state.delta[0].copy())
+        moments.append(update.moment[0])
+    m = np.array(moments)
+    delta = np.array(deltas)
+    assert np.all(np.isfinite(m))
     second, third = slice(n, 2 * n + 1), slice(2 * n, 3 * n + 1)
     assert np.allclose(m[third], m[second], rtol=0.0, atol=1e-9 * np.abs(m).max() + 1e-12)
-    terms = 0.5 * (m[third][1:] + m[third][:-1]) * np.diff(path[third])
-    assert np.sum(terms) >= -QUADRATURE_ATOL_REL * np.sum(np.abs(terms))
+    dk = np.diff(path[third])[:, None]
+    d3 = delta[third]
+    terms = 0.5 * (d3[1:] + d3[:-1]) * dk * law.lever[None, :]
+    work = np.sum(terms, axis=0)
+    scale = np.sum(np.abs(terms), axis=0)
+    up, down = law.law.frozen_levels()
+    inverted = np.sign(law.stick) * (up - down) < 0.0 if model == "tc" else np.zeros(work.size, dtype=bool)
+    assert np.all(work[~inverted] >= -QUADRATURE_ATOL_REL * scale[~inverted] - 1e-12)
+
+
+def test_tc_paper_reading_negative_dissipation_comes_from_inverted_wires() -> None:
+    """A failure point of the paper reading (docs/hysteresis.md): Petunia at 5 % RTS, mu = 1,
+    K = 0.02 1/m dissipates a negative energy; all of it from the wires whose relief exceeds
+    their stick increment, every other wire dissipating >= 0."""
+    law = hysteresis("petunia", 0.05, 1.0)
+    path = cycle_path(np.array([0.02]), np.zeros(1), 2, POINTS_PER_CYCLE)
+    state = law.initial_state(1)
+    deltas = []
+    for kappa in path.kappa[:, 0]:
+        state = law.update(state, np.array([kappa])).state
+        deltas.append(state.delta[0].copy())
+    delta = np.array(deltas)
+    a, b = path.closed[-1]
+    work = (
+        np.sum(0.5 * (delta[a + 1 : b + 1] + delta[a:b]) * np.diff(path.kappa[a : b + 1, 0])[:, None], axis=0)
+        * law.lever
+    )
+    up, down = law.law.frozen_levels()
+    inverted = np.sign(law.stick) * (up - down) < 0.0
+    assert work.sum() < 0.0
+    assert work[inverted].sum() < work.sum()
+    assert np.all(work[~inverted] >= -1e-12)
