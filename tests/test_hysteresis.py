@@ -234,7 +234,8 @@ def test_property_any_history_is_finite_and_repeated_paths_dissipate(
     name: str, which: int, fraction: float, mu: float, history: list[float]
 ) -> None:
     """Arbitrary histories: no NaN; a closed path (0 -> history -> 0) repeated shakes down to
-    a cycle (pass 3 repeats pass 2) in which every wire dissipates (work >= 0) — except, in
+    a cycle (pass 4 repeats pass 3; the first loading can take two passes to shake down) in
+    which every wire dissipates (work >= 0) — except, in
     the TC paper reading, the "inverted" wires whose slip level in the + sense lies on the
     wrong side of the one in the - sense (relief larger than the stick increment): they are
     energy sources (docs/hysteresis.md, "Negative dissipation")."""
@@ -244,7 +245,7 @@ def test_property_any_history_is_finite_and_repeated_paths_dissipate(
     legs = [np.linspace(corners[i], corners[i + 1], SUBSTEPS, endpoint=False) for i in range(corners.size - 1)]
     one = np.concatenate([*legs, [0.0]])
     n = one.size - 1
-    path = np.concatenate([one, one[1:], one[1:]])
+    path = np.concatenate([one, one[1:], one[1:], one[1:]])
     state = law.initial_state(1)
     deltas, moments = [], []
     for kappa in path:
@@ -256,10 +257,10 @@ def test_property_any_history_is_finite_and_repeated_paths_dissipate(
     m = np.array(moments)
     delta = np.array(deltas)
     assert np.all(np.isfinite(m))
-    second, third = slice(n, 2 * n + 1), slice(2 * n, 3 * n + 1)
-    assert np.allclose(m[third], m[second], rtol=0.0, atol=1e-9 * np.abs(m).max() + 1e-12)
-    dk = np.diff(path[third])[:, None]
-    d3 = delta[third]
+    third, fourth = slice(2 * n, 3 * n + 1), slice(3 * n, 4 * n + 1)
+    assert np.allclose(m[fourth], m[third], rtol=0.0, atol=1e-9 * np.abs(m).max() + 1e-12)
+    dk = np.diff(path[fourth])[:, None]
+    d3 = delta[fourth]
     terms = 0.5 * (d3[1:] + d3[:-1]) * dk * law.lever[None, :]
     work = np.sum(terms, axis=0)
     scale = np.sum(np.abs(terms), axis=0)
