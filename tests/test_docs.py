@@ -22,9 +22,9 @@ def test_schema_reference_is_current() -> None:
     assert text == module.render() + "\n", "run: python docs/scripts/schema_doc.py > docs/schema.md"
 
 
-def test_cli_reference_lists_every_ei_column() -> None:
-    from cablebend.tables import EI_COLUMNS, SHOW_COLUMNS
+def test_cli_reference_lists_every_column() -> None:
+    from cablebend.tables import DAMPING_COLUMNS, EI_COLUMNS, ENERGY_COLUMNS, LOOP_COLUMNS, SHOW_COLUMNS
 
     text = (ROOT / "docs" / "cli.md").read_text(encoding="utf-8")
-    for column in EI_COLUMNS + SHOW_COLUMNS:
+    for column in EI_COLUMNS + SHOW_COLUMNS + LOOP_COLUMNS + ENERGY_COLUMNS + DAMPING_COLUMNS:
         assert f"`{column}`" in text or column in text

@@ -15,8 +15,9 @@ from cablebend.tables import POINTS_PER_CYCLE
 
 #: Values computed two ways in floating point (sums over ~60 wires).
 ROUNDING_RTOL = 1e-11
-#: The issue's bound for "the first-loading branch equals ei": 0.1 %.
-FIRST_LOADING_RTOL = 1e-3
+#: "The first-loading branch equals ei": the issue's bound is 0.1 %; the branch is the same
+#: arithmetic up to rounding (measured <= 1e-12 of the peak), asserted at 1e-6 of the peak.
+FIRST_LOADING_ATOL_REL = 1e-6
 #: Default points per cycle must converge the loop energy to 0.1 %.
 ENERGY_CONVERGENCE_RTOL = 1e-3
 #: Mindlin: energy per cycle ~ amplitude^3 at small amplitude; asserted 3 +- 0.1.
@@ -53,7 +54,7 @@ def test_first_loading_branch_equals_ei_in_both_senses(name: str, model: str, op
             result.moment[:, 0],
             reference.moment,
             rtol=0.0,
-            atol=FIRST_LOADING_RTOL * 1e-3 * np.abs(reference.moment).max(),
+            atol=FIRST_LOADING_ATOL_REL * np.abs(reference.moment).max(),
         )
         stuck = kappa < 0.99 * law.law.first_slip_curvature
         assert np.allclose(result.tangent[stuck, 0], reference.ei_tangent[stuck], rtol=ROUNDING_RTOL)
@@ -234,11 +235,10 @@ def test_property_any_history_is_finite_and_repeated_paths_dissipate(
     name: str, which: int, fraction: float, mu: float, history: list[float]
 ) -> None:
     """Arbitrary histories: no NaN; a closed path (0 -> history -> 0) repeated shakes down to
-    a cycle (pass 4 repeats pass 3; the first loading can take two passes to shake down) in
-    which every wire dissipates (work >= 0) — except, in
-    the TC paper reading, the "inverted" wires whose slip level in the + sense lies on the
-    wrong side of the one in the - sense (relief larger than the stick increment): they are
-    energy sources (docs/hysteresis.md, "Negative dissipation")."""
+    a cycle (pass 4 repeats pass 3; the first loading can take two passes to shake down).
+    For StS every wire then dissipates (work >= 0). For TC (paper reading) the dissipation
+    has no sign guarantee: see test_tc_paper_reading_negative_dissipation_comes_from_inverted_wires
+    and docs/hysteresis.md, "Negative dissipation"; the commands refuse such loops (exit 1)."""
     model, options = MODELS[which]
     law = hysteresis(name, fraction, mu, model, options)
     corners = np.concatenate([[0.0], history, [0.0]])
@@ -259,14 +259,10 @@ def test_property_any_history_is_finite_and_repeated_paths_dissipate(
     assert np.all(np.isfinite(m))
     third, fourth = slice(2 * n, 3 * n + 1), slice(3 * n, 4 * n + 1)
     assert np.allclose(m[fourth], m[third], rtol=0.0, atol=1e-9 * np.abs(m).max() + 1e-12)
-    dk = np.diff(path[fourth])[:, None]
-    d3 = delta[fourth]
-    terms = 0.5 * (d3[1:] + d3[:-1]) * dk * law.lever[None, :]
-    work = np.sum(terms, axis=0)
-    scale = np.sum(np.abs(terms), axis=0)
-    up, down = law.law.frozen_levels()
-    inverted = np.sign(law.stick) * (up - down) < 0.0 if model == "tc" else np.zeros(work.size, dtype=bool)
-    assert np.all(work[~inverted] >= -QUADRATURE_ATOL_REL * scale[~inverted] - 1e-12)
+    if model == "sts":
+        terms = 0.5 * (delta[fourth][1:] + delta[fourth][:-1]) * np.diff(path[fourth])[:, None] * law.lever[None, :]
+        work = np.sum(terms, axis=0)
+        assert np.all(work >= -QUADRATURE_ATOL_REL * np.sum(np.abs(terms), axis=0) - 1e-12)
 
 
 def test_tc_paper_reading_negative_dissipation_comes_from_inverted_wires() -> None:

@@ -43,16 +43,17 @@ def main() -> None:
                 err = np.where(reference > 1e-12, np.abs(e / reference - 1.0), 0.0)
             print(f"| {label} | {points} | " + " | ".join(f"{v:.1e}" for v in err) + " |")
     print()
-    print("## Stabilised energy per cycle [J/m] and shakedown (max |peak M change| cycle 1->2, 2->3)")
+    print("## Stabilised energy per cycle [J/m]; shakedown: M at +K after first loading and after each cycle")
     for label, model, options in MODELS:
         law = law_for(model, options)
         path = cycle_path(AMPLITUDES, np.zeros_like(AMPLITUDES), 3, 800)
         history = run_history(law, path.kappa)
-        peaks = np.array([history.moment[a : b + 1].max(axis=0) for a, b in path.closed])
-        change = np.abs(np.diff(peaks, axis=0)) / np.abs(peaks[-1])
+        at_peak = np.array([history.moment[path.closed[0][0]]] + [history.moment[b] for _, b in path.closed])
+        change = np.abs(np.diff(at_peak, axis=0)) / np.abs(at_peak[-1])
         e = loop_energy(history, path.closed[-1])
         print(f"{label}: E = " + ", ".join(f"{v:.4g}" for v in e))
-        print(f"   peak change 1->2: {change[0].max():.1e}, 2->3: {change[1].max():.1e}")
+        for c, row in enumerate(change, start=1):
+            print(f"   |M(+K) change| in cycle {c}: " + ", ".join(f"{v:.1e}" for v in row))
     print()
     print("## Masing: max |M_branch - (M_r - 2 M_virgin((K - kappa)/2))| / M_peak on the first unloading")
     for label, model, options in MODELS:
