@@ -410,3 +410,73 @@ def damping(
         )
 
     _run(body)
+
+
+@app.command()
+def deflect(
+    conductor: ConductorArg,
+    length: Annotated[float, typer.Option("--length", help="Distance L from the clamp to the load [m].")],
+    force: Annotated[
+        float, typer.Option("--force", help="Transverse load amplitude F [N]; positive deflects positive.")
+    ],
+    tension: TensionOpt = "0.26",
+    cycles: Annotated[int, typer.Option("--cycles", help="Load cycles (0: monotonic 0 -> +F).")] = 1,
+    span_beyond: Annotated[
+        float | None, typer.Option("--span-beyond", help="Span L2 from the load to a far pin [m] (default: free end).")
+    ] = None,
+    model: Annotated[str, typer.Option("--model", help="Section model: tc, sts, ei-max or ei-min.")] = "tc",
+    mu: MuOpt = None,
+    slip_criterion: CriterionOpt = "local",
+    tc_reading: ReadingOpt = "paper",
+    pressure_form: PressureOpt = "balance",
+    ellipticity: EllipticityOpt = "approx",
+    mindlin: MindlinOpt = "one-body",
+    bearing_yield: YieldOpt = True,
+    phase_deg: PhaseOpt = None,
+    elements: Annotated[int, typer.Option("--elements", help="Beam elements (graded towards the clamp).")] = 40,
+    steps: Annotated[int, typer.Option("--steps", help="Load increments per quarter cycle.")] = 20,
+    output: OutputOpt = None,
+    shape_out: Annotated[
+        Path | None, typer.Option("--shape-out", help="Write the deflected shapes at the load peaks (CSV) here.")
+    ] = None,
+    quiet: QuietOpt = False,
+) -> None:
+    """Papailiou's bending test: tensioned conductor, clamped, transverse load F at L, cycled.
+
+    Example: cablebend deflect cardinal --tension 0.26 --length 1 --force 350 --cycles 2 --shape-out shape.csv
+    """
+
+    def body() -> None:
+        start = time.perf_counter()
+        from cablebend.conductor import load_conductor
+        from cablebend.io import write_table
+        from cablebend.tables import DEFLECT_MODELS, deflect_tables
+
+        desc = load_conductor(conductor)
+        chosen = _choice("--model", model, DEFLECT_MODELS)
+        cases = cases_for(desc, "sts" if chosen.startswith("ei") else chosen, tension, mu)
+        options = model_options(
+            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg
+        )
+        for name, value in (("--length", length), ("--force", abs(force))):
+            if not (value > 0.0 and math.isfinite(value)):
+                raise InputError(f"{name} = {value!r}: outside the allowed range (0, inf)")
+        if span_beyond is not None and not (span_beyond > 0.0 and math.isfinite(span_beyond)):
+            raise InputError(f"--span-beyond = {span_beyond!r}: outside the allowed range (0, inf) m")
+        if cycles < 0:
+            raise InputError(f"--cycles = {cycles!r}: outside the allowed range [0, inf)")
+        if elements < 2 or elements > 2000:
+            raise InputError(f"--elements = {elements!r}: outside the allowed range [2, 2000]")
+        if steps < 1:
+            raise InputError(f"--steps = {steps!r}: outside the allowed range [1, inf)")
+        table, shape, summary = deflect_tables(
+            desc.to_cable(), cases, chosen, options, length, force, cycles, span_beyond, elements, steps
+        )
+        write_table(table, output, sys.stdout)
+        if shape_out is not None:
+            write_table(shape, shape_out, sys.stdout)
+        for line in summary.lines:
+            _say(quiet, f"cablebend deflect: {desc.name}, {line}")
+        _say(quiet, f"cablebend deflect: {len(cases)} case(s) in {time.perf_counter() - start:.2f} s")
+
+    _run(body)

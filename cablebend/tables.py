@@ -363,3 +363,97 @@ def parse_amplitudes(text: str) -> np.ndarray:
             f"--amplitudes = {text!r}: expected FROM:TO:COUNT with 0 < FROM < TO and COUNT >= 2, "
             "or a comma list of positive curvatures [1/m]"
         ) from None
+
+
+DEFLECT_COLUMNS = (
+    *KEY_COLUMNS,
+    "length_m",
+    "cycle",
+    "step",
+    "force_n",
+    "deflection_m",
+    "clamp_moment_n_m",
+    "clamp_curvature_1_per_m",
+)
+SHAPE_COLUMNS = (*KEY_COLUMNS, "step", "force_n", "x_m", "deflection_m", "curvature_1_per_m", "moment_n_m")
+DEFLECT_MODELS = ("tc", "sts", "ei-max", "ei-min")
+#: Defaults of ``deflect`` (docs/beam.md: w(L) within 2e-8 and M(0) within 8e-4 of the
+#: closed form at 40 elements).
+ELEMENTS = 40
+STEPS = 20
+
+
+@dataclass
+class DeflectSummary:
+    """Per-case figures for people: peak deflection, loop areas, iterations."""
+
+    lines: list[str] = field(default_factory=list)
+
+
+def deflect_tables(
+    cable: Cable,
+    cases: Sequence[Case],
+    model: str,
+    options: ModelOptions,
+    length: float,
+    force: float,
+    cycles: int = 1,
+    span_beyond: float | None = None,
+    elements: int = ELEMENTS,
+    steps: int = STEPS,
+) -> tuple[Table, Table, DeflectSummary]:
+    """Load–deflection history and deflected shapes at the load peaks, for every case."""
+    from cablebend.beam import Beam, ConstantSection, load_path, loop_area, make_mesh
+    from cablebend.hysteresis import HysteresisLaw
+
+    table = Table(DEFLECT_COLUMNS)
+    shape = Table(SHAPE_COLUMNS)
+    summary = DeflectSummary()
+    path = load_path(force, cycles, steps)
+    for case in cases:
+        law = SectionLaw(cable, case.tension, case.mu, "sts" if model.startswith("ei") else case.model, options)
+        if model == "ei-max":
+            section: object = ConstantSection(law.ei_max)
+        elif model == "ei-min":
+            section = ConstantSection(law.ei_min)
+        else:
+            section = HysteresisLaw(law)
+        layer = math.sqrt(law.ei_min / case.tension)
+        beam = Beam(section, case.tension, make_mesh(length, elements, layer, span_beyond))  # type: ignore[arg-type]
+        result = beam.run(path.force)
+        keys = {"model": model, "tension_n": case.tension, "tension_rts": case.tension_rts, "mu": case.mu}
+        table.extend(
+            **keys,
+            length_m=length,
+            cycle=path.cycle,
+            step=path.step,
+            force_n=path.force,
+            deflection_m=result.deflection,
+            clamp_moment_n_m=result.clamp_moment,
+            clamp_curvature_1_per_m=result.clamp_curvature,
+        )
+        for row in path.peaks:
+            w = beam.deflection_at_sections(result.nodal_w[row], result.nodal_slope[row])
+            shape.extend(
+                **keys,
+                step=int(path.step[row]),
+                force_n=float(path.force[row]),
+                x_m=result.x_sections,
+                deflection_m=w,
+                curvature_1_per_m=result.section_kappa[row],
+                moment_n_m=result.section_moment[row],
+            )
+        areas = [loop_area(result.force, result.deflection, rows) for rows in path.closed]
+        if areas and min(areas) < 0.0:
+            raise AnalysisError(
+                f"{model} at {case.tension_rts:.4g} RTS, mu = {case.mu:g}: negative load-deflection loop area "
+                f"({min(areas):.4g} J); the TC paper reading generates energy here (docs/hysteresis.md, "
+                "'Negative dissipation'); use --model sts, a lower --mu or a higher --tension"
+            )
+        peak = float(np.max(np.abs(result.deflection)))
+        area_text = f", loop area {areas[-1]:.6g} J" if areas else ""
+        summary.lines.append(
+            f"{model} at {case.tension:g} N, mu = {case.mu:g}: max |w(L)| {peak:.6g} m{area_text}, "
+            f"{int(result.iterations.sum())} Newton iterations"
+        )
+    return table, shape, summary

@@ -1,0 +1,455 @@
+"""Finite-element bending test: a tensioned conductor, clamped, under a transverse load.
+
+Pipeline stage 5 (Papailiou's quasi-static test, TC paper Figs. 6–8; notes/physics.md §10–11).
+SI units. Small slopes: the weak form of d²M/dx² − H w'' = q with kappa = w'' is
+
+    ∫ M(kappa) δkappa dx + ∫ H w' δw' dx = F δw(L),
+
+discretised with Euler–Bernoulli (Hermite cubic) elements, the section law of
+``cablebend.hysteresis`` (or a constant EI) at three Gauss–Lobatto points per element, and
+the geometric stiffness of H (the tension keeps its direction). Boundary conditions: rigid
+clamp at x = 0 (w = w' = 0); point load F at x = L; free end at L (default) or the span
+continuing to a pin at L + L2. The mesh is graded towards the clamp, where the boundary layer
+is 1/lambda = sqrt(EI/H) long.
+
+Load control with Newton iterations on the bounded tangent max(dM/dkappa, EI_min) (the TC
+paper reading's true tangent dips below zero just before a wire slips, which would make the
+system indefinite), a backtracking line search, automatic bisection of the increment, and
+section states committed only at converged increments. A failure after the fallbacks raises
+AnalysisError naming the load step.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Literal, Protocol
+
+import numpy as np
+
+from cablebend.errors import AnalysisError
+from cablebend.geometry import FloatArray
+from cablebend.hysteresis import HysteresisLaw
+
+#: Gauss–Lobatto points and weights on [0, 1]: exact for cubics, and the end points give the
+#: clamp section itself.
+LOBATTO_XI = np.array([0.0, 0.5, 1.0])
+LOBATTO_W = np.array([1.0, 4.0, 1.0]) / 6.0
+#: First element at the clamp = GRADING / elements x sqrt(EI/H) (4/40 = 0.1 at the default).
+GRADING = 4.0
+#: Newton convergence: residual below this fraction of the load amplitude.
+RESIDUAL_RTOL = 1e-7
+#: Residual accepted once the Newton correction is at round-off level (fine meshes).
+ROUNDOFF_RTOL = 1e-6
+MAX_ITERATIONS = 30
+MAX_BISECTIONS = 8
+
+
+class SectionModel(Protocol):
+    """What the beam needs from a section law (hysteresis.HysteresisLaw or ConstantSection)."""
+
+    ei_min: float
+
+    def initial_state(self, sections: int) -> Any: ...
+
+    def update(self, state: Any, kappa_new: FloatArray) -> Any: ...
+
+
+@dataclass(frozen=True)
+class _ConstantState:
+    kappa: FloatArray
+
+
+@dataclass(frozen=True)
+class _ConstantUpdate:
+    moment: FloatArray
+    tangent: FloatArray
+    state: _ConstantState
+
+
+class ConstantSection:
+    """A linear section M = EI kappa (the ``ei-max`` / ``ei-min`` models) [N m^2]."""
+
+    def __init__(self, ei: float) -> None:
+        self.ei = float(ei)
+        self.ei_min = float(ei)
+
+    def initial_state(self, sections: int) -> _ConstantState:
+        return _ConstantState(np.zeros(sections))
+
+    def update(self, state: _ConstantState, kappa_new: FloatArray) -> _ConstantUpdate:  # noqa: ARG002
+        k = np.asarray(kappa_new, dtype=np.float64)
+        return _ConstantUpdate(self.ei * k, np.full(k.shape, self.ei), _ConstantState(k))
+
+
+@dataclass(frozen=True)
+class Mesh:
+    """Nodes of the beam and its load node.
+
+    Attributes:
+        x: Node coordinates from the clamp (N + 1,) [m].
+        load_node: Index of the node at x = L.
+        pinned_end: True when the last node is pinned (span beyond the load).
+    """
+
+    x: FloatArray
+    load_node: int
+    pinned_end: bool
+
+
+def graded_nodes(length: float, elements: int, first: float) -> FloatArray:
+    """Nodes on [0, length] growing geometrically from a first element ``first`` [m].
+
+    Uniform when ``first`` >= length/elements; otherwise the ratio g solves
+    first = length (g - 1) / (g^N - 1) (bisection).
+    """
+    if elements < 1:
+        raise ValueError("elements >= 1")
+    if first >= length / elements:
+        return np.linspace(0.0, length, elements + 1)
+    lo, hi = 1.0 + 1e-12, 2.0
+    while length * (hi - 1.0) / (hi**elements - 1.0) > first:
+        hi *= 2.0
+    for _ in range(200):
+        g = 0.5 * (lo + hi)
+        if length * (g - 1.0) / (g**elements - 1.0) > first:
+            lo = g
+        else:
+            hi = g
+    g = 0.5 * (lo + hi)
+    return np.asarray(length * (g ** np.arange(elements + 1) - 1.0) / (g**elements - 1.0), dtype=np.float64)
+
+
+def make_mesh(length: float, elements: int, boundary_layer: float, span_beyond: float | None = None,
+              grading: float = GRADING) -> Mesh:  # fmt: skip
+    """Mesh graded to a first element of (grading / elements) x boundary layer at the clamp [m],
+    so that refining the mesh refines the clamp region too.
+
+    With a span beyond the load, a quarter of the elements (at least 2) cover it, graded
+    away from the load point in the same way.
+    """
+    first_size = grading / elements * boundary_layer
+    if span_beyond is None:
+        return Mesh(graded_nodes(length, elements, first_size), elements, False)
+    beyond = max(2, elements // 4)
+    near = max(1, elements - beyond)
+    first = graded_nodes(length, near, first_size)
+    second = length + graded_nodes(span_beyond, beyond, first_size)[1:]
+    return Mesh(np.concatenate([first, second]), near, True)
+
+
+@dataclass(frozen=True)
+class BeamResult:
+    """Converged states along the load path.
+
+    Attributes:
+        force: Applied force at each reported step [N].
+        deflection: w(L) [m].
+        clamp_moment: Section moment at x = 0 [N m]; clamp_curvature [1/m].
+        x_sections: Coordinates of the integration points [m]; weights: their dx [m].
+        section_kappa / section_moment: (steps, sections) [1/m], [N m].
+        nodal_w: (steps, nodes) deflections [m]; nodal_slope: (steps, nodes) w' [-]; x_nodes [m].
+        iterations: Newton iterations of each reported step (summed over bisections).
+    """
+
+    force: FloatArray
+    deflection: FloatArray
+    clamp_moment: FloatArray
+    clamp_curvature: FloatArray
+    x_sections: FloatArray
+    weights: FloatArray
+    section_kappa: FloatArray
+    section_moment: FloatArray
+    nodal_w: FloatArray
+    nodal_slope: FloatArray
+    x_nodes: FloatArray
+    iterations: np.ndarray
+
+
+class Beam:
+    """Tensioned beam with a path-dependent section law at every integration point.
+
+    Args:
+        section: The section law (HysteresisLaw or ConstantSection).
+        tension: H [N].
+        mesh: The mesh.
+    """
+
+    def __init__(self, section: SectionModel, tension: float, mesh: Mesh) -> None:
+        self.section = section
+        self.tension = float(tension)
+        self.mesh = mesh
+        x = mesh.x
+        h = np.diff(x)
+        self.h = h
+        ne = h.size
+        self.nodes = x.size
+        # Curvature operator per Lobatto point: kappa = B . (w1, t1, w2, t2) (Hermite cubics).
+        xi = LOBATTO_XI[None, :]
+        hh = h[:, None]
+        b = np.stack(
+            [(-6.0 + 12.0 * xi) / hh**2, (-4.0 + 6.0 * xi) / hh, (6.0 - 12.0 * xi) / hh**2, (-2.0 + 6.0 * xi) / hh],
+            axis=2,
+        )  # (ne, 3, 4)
+        self.b = b
+        self.weights = (h[:, None] * LOBATTO_W[None, :]).ravel()
+        self.x_sections = (x[:-1, None] + h[:, None] * LOBATTO_XI[None, :]).ravel()
+        self.dofs = np.stack(
+            [2 * np.arange(ne), 2 * np.arange(ne) + 1, 2 * np.arange(ne) + 2, 2 * np.arange(ne) + 3], axis=1
+        )
+        ndof = 2 * self.nodes
+        kg = np.zeros((ndof, ndof))
+        for e in range(ne):
+            he = h[e]
+            local = (self.tension / (30.0 * he)) * np.array(
+                [
+                    [36.0, 3.0 * he, -36.0, 3.0 * he],
+                    [3.0 * he, 4.0 * he * he, -3.0 * he, -he * he],
+                    [-36.0, -3.0 * he, 36.0, -3.0 * he],
+                    [3.0 * he, -he * he, -3.0 * he, 4.0 * he * he],
+                ]
+            )
+            idx = self.dofs[e]
+            kg[np.ix_(idx, idx)] += local
+        self.kg = kg
+        fixed = [0, 1] + ([2 * (self.nodes - 1)] if mesh.pinned_end else [])
+        self.free = np.setdiff1d(np.arange(ndof), fixed)
+        self.load_dof = 2 * mesh.load_node
+
+    # ------------------------------------------------------------------ kinematics
+    def deflection_at_sections(self, w: FloatArray, slope: FloatArray) -> FloatArray:
+        """Hermite interpolation of nodal (w, w') to the integration points [m]."""
+        xi = LOBATTO_XI[None, :]
+        h = self.h[:, None]
+        n1, n2 = 1 - 3 * xi**2 + 2 * xi**3, h * (xi - 2 * xi**2 + xi**3)
+        n3, n4 = 3 * xi**2 - 2 * xi**3, h * (-(xi**2) + xi**3)
+        wa, wb = w[:-1, None], w[1:, None]
+        ta, tb = slope[:-1, None], slope[1:, None]
+        return np.asarray((n1 * wa + n2 * ta + n3 * wb + n4 * tb).ravel(), dtype=np.float64)
+
+    def curvatures(self, u: FloatArray) -> FloatArray:
+        """Curvature at every integration point for nodal dofs u [1/m]."""
+        return np.asarray(np.einsum("eqk,ek->eq", self.b, u[self.dofs]).ravel(), dtype=np.float64)
+
+    def _forces(self, moment: FloatArray, u: FloatArray) -> FloatArray:
+        """Internal nodal forces: bending ∫ B^T M dx plus the geometric term K_g u [N]."""
+        ne = self.h.size
+        fe = np.einsum("eqk,eq->ek", self.b, (self.weights * moment).reshape(ne, 3))
+        f = self.kg @ u
+        np.add.at(f, self.dofs, fe)
+        return f
+
+    def _stiffness(self, tangent: FloatArray) -> FloatArray:
+        """Tangent stiffness ∫ B^T EI_t B dx + K_g [N/m]."""
+        ne = self.h.size
+        ke = np.einsum("eqk,eq,eql->ekl", self.b, (self.weights * tangent).reshape(ne, 3), self.b)
+        k = self.kg.copy()
+        rows = np.repeat(self.dofs[:, :, None], 4, axis=2)
+        cols = np.repeat(self.dofs[:, None, :], 4, axis=1)
+        np.add.at(k, (rows.ravel(), cols.ravel()), ke.ravel())
+        return k
+
+    def _bounded_tangent(self, update: Any, kappa_c: FloatArray, moment_c: FloatArray, kappa: FloatArray) -> FloatArray:
+        """The section tangent where it is >= EI_min; elsewhere the incremental secant
+        (M - M_c)/(kappa - kappa_c) from the committed state, itself kept >= EI_min [N m^2]."""
+        floor = self.section.ei_min
+        dk = kappa - kappa_c
+        with np.errstate(divide="ignore", invalid="ignore"):
+            secant = np.where(np.abs(dk) > 0.0, (update.moment - moment_c) / dk, floor)
+        return np.where(update.tangent >= floor, update.tangent, np.maximum(secant, floor))
+
+    # ------------------------------------------------------------------ solution
+    def _solve_increment(
+        self, u: FloatArray, state: Any, moment_c: FloatArray, force: float, scale: float
+    ) -> tuple[FloatArray, Any, FloatArray, int]:
+        """Newton iterations from the committed (u, state) to equilibrium at ``force``."""
+        kappa_c = self.curvatures(u)
+        trial_u = u.copy()
+        update = self.section.update(state, kappa_c)
+        ext = np.zeros(2 * self.nodes)
+        ext[self.load_dof] = force
+        free = self.free
+        r = (self._forces(update.moment, trial_u) - ext)[free]
+        norm = float(np.linalg.norm(r))
+        for iteration in range(1, MAX_ITERATIONS + 1):
+            if norm <= RESIDUAL_RTOL * scale:
+                return trial_u, update.state, update.moment, iteration - 1
+            kappa = self.curvatures(trial_u)
+            k = self._stiffness(self._bounded_tangent(update, kappa_c, moment_c, kappa))
+            try:
+                du = np.linalg.solve(k[np.ix_(free, free)], -r)
+            except np.linalg.LinAlgError:
+                break
+            # Round-off floor: a correction at the last bits of u, with a residual already
+            # small (ROUNDOFF_RTOL of the load), is converged (fine meshes, stiff clamp rows).
+            if (
+                np.max(np.abs(du)) <= 1e-12 * max(float(np.max(np.abs(trial_u))), 1e-300)
+                and norm <= ROUNDOFF_RTOL * scale
+            ):
+                return trial_u, update.state, update.moment, iteration - 1
+            step = 1.0
+            for _ in range(6):  # backtracking line search on the residual norm
+                cand = trial_u.copy()
+                cand[free] += step * du
+                cand_update = self.section.update(state, self.curvatures(cand))
+                cand_r = (self._forces(cand_update.moment, cand) - ext)[free]
+                cand_norm = float(np.linalg.norm(cand_r))
+                if cand_norm < norm or step < 0.1:
+                    break
+                step *= 0.5
+            trial_u, update, r, norm = cand, cand_update, cand_r, cand_norm
+            if not np.all(np.isfinite(trial_u)):
+                break
+        raise _NoConvergenceError
+
+    def run(self, forces: FloatArray) -> BeamResult:
+        """Follow the load path ``forces`` (starting from the unloaded beam) [N].
+
+        Raises:
+            AnalysisError: when an increment does not converge after MAX_BISECTIONS halvings.
+        """
+        forces = np.asarray(forces, dtype=np.float64)
+        n_sec = self.weights.size
+        state = self.section.initial_state(n_sec)
+        u = np.zeros(2 * self.nodes)
+        scale = max(float(np.max(np.abs(forces))), 1e-12)
+        steps = forces.size
+        kappa_out = np.zeros((steps, n_sec))
+        moment_out = np.zeros((steps, n_sec))
+        w_out = np.zeros((steps, self.nodes))
+        t_out = np.zeros((steps, self.nodes))
+        iterations = np.zeros(steps, dtype=int)
+        previous = 0.0
+        moment_c = self.section.update(state, np.zeros(n_sec)).moment
+        for i, target in enumerate(forces):
+            pending = [(previous, target, 0)]
+            total_iter = 0
+            while pending:
+                f_from, f_to, depth = pending.pop(0)
+                try:
+                    u_new, state_new, m_new, it = self._solve_increment(u, state, moment_c, f_to, scale)
+                except _NoConvergenceError:
+                    if depth >= MAX_BISECTIONS:
+                        raise AnalysisError(
+                            f"no convergence at load step {i + 1} (force {f_from:g} -> {f_to:g} N) after "
+                            f"{MAX_BISECTIONS} bisections; use more --steps, more --elements, or a smaller --force"
+                        ) from None
+                    middle = 0.5 * (f_from + f_to)
+                    pending[0:0] = [(f_from, middle, depth + 1), (middle, f_to, depth + 1)]
+                    continue
+                u, state, moment_c = u_new, state_new, m_new
+                total_iter += it
+            previous = target
+            kappa_out[i] = state.kappa
+            moment_out[i] = moment_c
+            w_out[i] = u[0::2]
+            t_out[i] = u[1::2]
+            iterations[i] = total_iter
+            if not (np.all(np.isfinite(moment_c)) and np.all(np.isfinite(u))):
+                raise AnalysisError(f"non-finite state at load step {i + 1}; use more --steps or a smaller --force")
+        return BeamResult(
+            force=forces,
+            deflection=w_out[:, self.mesh.load_node].copy(),
+            clamp_moment=moment_out[:, 0].copy(),
+            clamp_curvature=kappa_out[:, 0].copy(),
+            x_sections=self.x_sections,
+            weights=self.weights,
+            section_kappa=kappa_out,
+            section_moment=moment_out,
+            nodal_w=w_out,
+            nodal_slope=t_out,
+            x_nodes=self.mesh.x,
+            iterations=iterations,
+        )
+
+
+class _NoConvergenceError(Exception):
+    pass
+
+
+@dataclass(frozen=True)
+class LoadPath:
+    """Forces of ``cablebend deflect``: cycle 1 is 0 -> +F -> -F -> +F, later cycles
+    +F -> -F -> +F; cycles = 0 is the monotonic 0 -> +F. ``steps`` increments per quarter.
+
+    Attributes:
+        force: (n,) [N]; cycle: cycle of each row; step: 1 ... n;
+        closed: per cycle >= 1 the (first, last) row index (into a path with row 0 = unloaded)
+            of its closed part +F -> -F -> +F; peaks: rows where |F| is at its peak.
+    """
+
+    force: FloatArray
+    cycle: np.ndarray
+    step: np.ndarray
+    closed: tuple[tuple[int, int], ...]
+    peaks: np.ndarray
+
+
+def load_path(force: float, cycles: int, steps: int) -> LoadPath:
+    """The load path (see :class:`LoadPath`)."""
+    f: list[float] = []
+    cyc: list[int] = []
+    for i in range(1, steps + 1):
+        f.append(force * i / steps)
+        cyc.append(max(cycles, 0) and 1)
+    closed = []
+    for c in range(1, cycles + 1):
+        start = len(f)  # index into [0] + f of the +F point is len(f)
+        for i in range(1, 2 * steps + 1):
+            f.append(force * (1.0 - i / steps))
+            cyc.append(c)
+        for i in range(1, 2 * steps + 1):
+            f.append(force * (-1.0 + i / steps))
+            cyc.append(c)
+        closed.append((start, len(f)))
+    arr = np.array(f)
+    peaks = np.flatnonzero(np.isclose(np.abs(arr), abs(force), rtol=1e-12, atol=0.0))
+    return LoadPath(arr, np.array(cyc), np.arange(1, len(f) + 1), tuple(closed), peaks)
+
+
+def loop_area(force: FloatArray, deflection: FloatArray, rows: tuple[int, int]) -> float:
+    """Load–deflection loop area ∮ F dw over rows (indices into [0] + path) [J]."""
+    f = np.concatenate([[0.0], force])
+    w = np.concatenate([[0.0], deflection])
+    a, b = rows
+    return float(np.sum(0.5 * (f[a + 1 : b + 1] + f[a:b]) * np.diff(w[a : b + 1])))
+
+
+def section_dissipation(result: BeamResult, rows: tuple[int, int]) -> float:
+    """∫ over the beam of the section loop areas ∮ M dkappa over the same rows [J]."""
+    k = np.concatenate([np.zeros((1, result.section_kappa.shape[1])), result.section_kappa])
+    m = np.concatenate([np.zeros((1, result.section_moment.shape[1])), result.section_moment])
+    a, b = rows
+    per_section = np.sum(0.5 * (m[a + 1 : b + 1] + m[a:b]) * np.diff(k[a : b + 1], axis=0), axis=0)
+    return float(np.sum(per_section * result.weights))
+
+
+def closed_form_deflection(
+    force: float, tension: float, ei: float, length: float, x: FloatArray | None = None
+) -> FloatArray:
+    """Constant-EI free-end solution (notes/physics.md §10, derived):
+    w(x) = (F/H)[x - sinh(lambda x)/lambda + tanh(lambda L)(cosh(lambda x) - 1)/lambda],
+    lambda = sqrt(H/EI); w(L) = (F/H)(L - tanh(lambda L)/lambda) [m]."""
+    lam = math.sqrt(tension / ei)
+    xs = np.array([length]) if x is None else np.asarray(x, dtype=np.float64)
+    lx = lam * xs
+    ll = lam * length
+    t = math.tanh(ll)
+    # sinh(a) - t (cosh(a) - 1) without overflow for a = lambda x <= lambda L:
+    # = [e^a (1 - t) - e^-a (1 + t)] / 2 + t, with e^a (1 - t) = 2 e^(a - 2 lambda L) / (1 + e^(-2 lambda L)).
+    grow = 2.0 * np.exp(lx - 2.0 * ll) / (1.0 + math.exp(-2.0 * ll))
+    value = xs - (0.5 * (grow - np.exp(-lx) * (1.0 + t)) + t) / lam
+    return np.asarray(force / tension * value, dtype=np.float64)
+
+
+ModelKind = Literal["tc", "sts", "ei-max", "ei-min"]
+
+
+def section_for(law: HysteresisLaw | None, kind: ModelKind, ei_min: float, ei_max: float) -> SectionModel:
+    """The section model of a ``--model`` choice."""
+    if kind == "ei-max":
+        return ConstantSection(ei_max)
+    if kind == "ei-min":
+        return ConstantSection(ei_min)
+    assert law is not None
+    return law
