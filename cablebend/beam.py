@@ -43,6 +43,8 @@ RESIDUAL_RTOL = 1e-7
 ROUNDOFF_RTOL = 1e-6
 MAX_ITERATIONS = 30
 MAX_BISECTIONS = 8
+#: Iterations of the fixed-stiffness fallback (linear convergence, but it needs no tangent).
+FIXED_ITERATIONS = 300
 
 
 class SectionModel(Protocol):
@@ -249,6 +251,14 @@ class Beam:
         np.add.at(k, (rows.ravel(), cols.ravel()), ke.ravel())
         return k
 
+    def _fixed_stiffness(self) -> FloatArray:
+        """Stiffness with the largest section stiffness at every point (free dofs) [N/m]."""
+        if getattr(self, "_fixed", None) is None:
+            ei = getattr(self.section, "ei_max", None) or getattr(getattr(self.section, "law", None), "ei_max", None)
+            value = float(ei) if ei is not None else self.section.ei_min
+            self._fixed = self._stiffness(np.full(self.weights.size, value))[np.ix_(self.free, self.free)]
+        return np.asarray(self._fixed, dtype=np.float64)
+
     def _bounded_tangent(self, update: Any, kappa_c: FloatArray, moment_c: FloatArray, kappa: FloatArray) -> FloatArray:
         """The section tangent where it is >= EI_min; elsewhere the incremental secant
         (M - M_c)/(kappa - kappa_c) from the committed state, itself kept >= EI_min [N m^2]."""
@@ -262,6 +272,17 @@ class Beam:
     def _solve_increment(
         self, u: FloatArray, state: Any, moment_c: FloatArray, force: float, scale: float
     ) -> tuple[FloatArray, Any, FloatArray, int]:
+        """Equilibrium at ``force`` from the committed (u, state): Newton on the consistent /
+        bounded tangent, then, if that fails, the robust fixed-stiffness iteration (EI_max
+        tangent, as in the initial-stiffness method) before the caller bisects."""
+        try:
+            return self._iterate(u, state, moment_c, force, scale, fixed=False)
+        except _NoConvergenceError:
+            return self._iterate(u, state, moment_c, force, scale, fixed=True)
+
+    def _iterate(
+        self, u: FloatArray, state: Any, moment_c: FloatArray, force: float, scale: float, fixed: bool
+    ) -> tuple[FloatArray, Any, FloatArray, int]:
         """Newton iterations from the committed (u, state) to equilibrium at ``force``."""
         kappa_c = self.curvatures(u)
         trial_u = u.copy()
@@ -271,13 +292,22 @@ class Beam:
         free = self.free
         r = (self._forces(update.moment, trial_u) - ext)[free]
         norm = float(np.linalg.norm(r))
-        for iteration in range(1, MAX_ITERATIONS + 1):
+        for iteration in range(1, (FIXED_ITERATIONS if fixed else MAX_ITERATIONS) + 1):
             if norm <= RESIDUAL_RTOL * scale:
                 return trial_u, update.state, update.moment, iteration - 1
-            kappa = self.curvatures(trial_u)
-            k = self._stiffness(self._bounded_tangent(update, kappa_c, moment_c, kappa))
+            if fixed:
+                k = self._fixed_stiffness()
+            else:
+                # The consistent tangent while the system stays positive definite (quadratic
+                # convergence); the bounded tangent where it would not (TC slip windows).
+                k = self._stiffness(update.tangent)[np.ix_(free, free)]
+                try:
+                    np.linalg.cholesky(k)
+                except np.linalg.LinAlgError:
+                    kappa = self.curvatures(trial_u)
+                    k = self._stiffness(self._bounded_tangent(update, kappa_c, moment_c, kappa))[np.ix_(free, free)]
             try:
-                du = np.linalg.solve(k[np.ix_(free, free)], -r)
+                du = np.linalg.solve(k, -r)
             except np.linalg.LinAlgError:
                 break
             # Round-off floor: a correction at the last bits of u, with a residual already

@@ -192,7 +192,7 @@ def test_low_tension_paper_reading_warns_on_stderr() -> None:
     assert len(rows(out)) == 3
 
 
-@pytest.mark.parametrize("command", ["ei", "show", "conductors", "validate", "loop", "damping"])
+@pytest.mark.parametrize("command", ["ei", "show", "conductors", "validate", "loop", "damping", "deflect"])
 def test_every_command_help_has_an_example(command: str) -> None:
     code, out, _ = run(command, "--help")
     assert code == 0
@@ -357,4 +357,66 @@ def test_damping_negative_dissipation_is_an_analysis_failure(tmp_path: Path) -> 
     assert out == ""
     assert "dissipates a negative energy" in err
     assert "use --model sts" in err
+    assert not target.exists()
+
+
+# ------------------------------------------------------------------ deflect
+def test_deflect_csv_shape_file_and_closed_form(tmp_path: Path) -> None:
+    from cablebend.beam import closed_form_deflection
+    from cablebend.tables import DEFLECT_COLUMNS, SHAPE_COLUMNS
+
+    shape = tmp_path / "shape.csv"
+    code, out, err = run("deflect", "cardinal", "--tension", "0.26", "--length", "1", "--force", "100",
+                         "--model", "ei-max", "--cycles", "1", "--steps", "4", "--shape-out", str(shape))  # fmt: skip
+    assert code == 0, err
+    table = rows(out)
+    assert list(table[0]) == list(DEFLECT_COLUMNS)
+    assert len(table) == 4 + 16
+    assert {r["model"] for r in table} == {"ei-max"}
+    peak = [r for r in table if float(r["force_n"]) == 100.0][0]
+    expected = closed_form_deflection(100.0, 39104.0, 1800.0748157360285, 1.0)[0]
+    assert float(peak["deflection_m"]) == pytest.approx(expected, rel=1e-3)
+    s = rows(shape.read_text(encoding="utf-8"))
+    assert list(s[0]) == list(SHAPE_COLUMNS)
+    assert {r["step"] for r in s} == {"4", "12", "20"}
+    assert "max |w(L)|" in err
+
+
+def test_deflect_negative_force_gives_negative_deflection() -> None:
+    code, out, _ = run("deflect", "cardinal", "--length", "1", "--force", "-50", "--cycles", "0", "--steps", "3", "--model", "sts", "-q")
+    assert code == 0
+    assert all(float(r["deflection_m"]) < 0.0 for r in rows(out))
+
+
+DEFLECT_BAD = [
+    (["--length", "0", "--force", "10"], "--length = 0.0: outside the allowed range (0, inf)"),
+    (["--length", "1", "--force", "0"], "--force = 0.0: outside the allowed range (0, inf)"),
+    (["--length", "1", "--force", "10", "--model", "fem"], "--model = 'fem': allowed values are tc, sts, ei-max, ei-min"),
+    (["--length", "1", "--force", "10", "--elements", "1"], "--elements = 1: outside the allowed range [2, 2000]"),
+    (["--length", "1", "--force", "10", "--steps", "0"], "--steps = 0: outside the allowed range [1, inf)"),
+    (["--length", "1", "--force", "10", "--span-beyond", "-2"], "--span-beyond = -2.0"),
+    (["--length", "1", "--force", "10", "--cycles", "-1"], "--cycles = -1"),
+]
+
+
+@pytest.mark.parametrize(("extra", "message"), DEFLECT_BAD)
+def test_deflect_bad_input_exit_2(tmp_path: Path, extra: list[str], message: str) -> None:
+    target = tmp_path / "d.csv"
+    code, out, err = run("deflect", "cardinal", *extra, "-o", str(target))
+    assert code == 2
+    assert out == ""
+    assert message in err
+    assert not target.exists()
+
+
+def test_deflect_no_convergence_is_exit_1(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import cablebend.beam
+
+    monkeypatch.setattr(cablebend.beam, "MAX_ITERATIONS", 0)
+    monkeypatch.setattr(cablebend.beam, "MAX_BISECTIONS", 1)
+    target = tmp_path / "d.csv"
+    code, out, err = run("deflect", "cardinal", "--length", "1", "--force", "300", "--model", "sts", "-o", str(target))
+    assert code == 1
+    assert "no convergence at load step 1" in err
+    assert "use more --steps" in err
     assert not target.exists()

@@ -1,0 +1,178 @@
+"""Finite-element bending test: closed forms, limits, mesh convergence, energy, robustness."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from support import shipped_cable
+
+from cablebend.beam import (
+    Beam,
+    ConstantSection,
+    closed_form_deflection,
+    load_path,
+    loop_area,
+    make_mesh,
+    section_dissipation,
+)
+from cablebend.errors import AnalysisError
+from cablebend.hysteresis import HysteresisLaw
+from cablebend.section import ModelOptions, SectionLaw
+
+#: The issue's bound against the closed form (free end, constant EI).
+CLOSED_FORM_RTOL = 1e-3
+#: Loop area = integrated section dissipation, and cycle 3 = cycle 2: the issue's 1 %.
+ENERGY_RTOL = 1e-2
+TENSION = 0.26 * 150.4e3  # Cardinal, 26 % RTS [N]
+
+
+def constant_beam(ei: float, tension: float, length: float, elements: int = 40, span: float | None = None) -> Beam:
+    return Beam(ConstantSection(ei), tension, make_mesh(length, elements, math.sqrt(ei / tension), span))
+
+
+@pytest.mark.parametrize("ei", [1800.07, 28.29])
+@pytest.mark.parametrize("length", [1.0, 2.65])
+def test_constant_ei_matches_closed_form_free_end(ei: float, length: float) -> None:
+    """Notes §10: w(L) = F/H (L - tanh(lambda L)/lambda) and the shape w(x)."""
+    beam = constant_beam(ei, TENSION, length)
+    result = beam.run(np.array([100.0]))
+    assert result.deflection[0] == pytest.approx(closed_form_deflection(100.0, TENSION, ei, length)[0], rel=CLOSED_FORM_RTOL)
+    shape = closed_form_deflection(100.0, TENSION, ei, length, beam.mesh.x)
+    assert np.allclose(result.nodal_w[0], shape, rtol=0.0, atol=CLOSED_FORM_RTOL * shape.max())
+    lam = math.sqrt(TENSION / ei)
+    assert result.clamp_moment[0] == pytest.approx(100.0 / lam * math.tanh(lam * length), rel=CLOSED_FORM_RTOL)
+
+
+def test_vanishing_tension_is_the_cantilever() -> None:
+    """H -> 0: w(L) = F L^3 / (3 EI)."""
+    ei, length = 1800.07, 1.0
+    result = constant_beam(ei, 1e-6, length).run(np.array([10.0]))
+    assert result.deflection[0] == pytest.approx(10.0 * length**3 / (3.0 * ei), rel=CLOSED_FORM_RTOL)
+
+
+def test_vanishing_stiffness_is_the_string() -> None:
+    """EI -> 0: free end w(L) = F L / H; span continuing to a pin: w = F L L2 / (H (L + L2))."""
+    length, span = 1.0, 3.0
+    free = constant_beam(1e-6, TENSION, length).run(np.array([100.0]))
+    assert free.deflection[0] == pytest.approx(100.0 * length / TENSION, rel=CLOSED_FORM_RTOL)
+    pinned = constant_beam(1e-6, TENSION, length, span=span).run(np.array([100.0]))
+    assert pinned.deflection[0] == pytest.approx(100.0 * length * span / (TENSION * (length + span)), rel=CLOSED_FORM_RTOL)
+
+
+def test_mesh_convergence_orders() -> None:
+    """Hermite elements: w(L) converges at order 4, the clamp moment (a Lobatto end point of a
+    linear-curvature element) at order 2 — measured, asserted within 0.5 of those orders."""
+    ei, length, force = 1800.07, 1.0, 100.0
+    lam = math.sqrt(TENSION / ei)
+    w_exact = closed_form_deflection(force, TENSION, ei, length)[0]
+    m_exact = force / lam * math.tanh(lam * length)
+    errors_w, errors_m = [], []
+    for elements in (10, 20, 40, 80):
+        result = constant_beam(ei, TENSION, length, elements).run(np.array([force]))
+        errors_w.append(abs(result.deflection[0] / w_exact - 1.0))
+        errors_m.append(abs(result.clamp_moment[0] / m_exact - 1.0))
+    order_w = np.polyfit(np.log([10, 20, 40, 80]), np.log(errors_w), 1)[0]
+    order_m = np.polyfit(np.log([20, 40, 80]), np.log(errors_m[1:]), 1)[0]
+    assert -order_w == pytest.approx(4.0, abs=0.5)
+    assert -order_m == pytest.approx(2.0, abs=0.5)
+
+
+def hysteretic_beam(model: str, options: ModelOptions | None = None, elements: int = 20, length: float = 1.0) -> Beam:
+    cable = shipped_cable("cardinal")
+    law = SectionLaw(cable, TENSION, 0.5, model, options)  # type: ignore[arg-type]
+    mesh = make_mesh(length, elements, math.sqrt(law.ei_min / TENSION))
+    return Beam(HysteresisLaw(law), TENSION, mesh)
+
+
+def slip_force(length: float = 1.0, factor: float = 5.0) -> float:
+    """Load whose constant-EI_max clamp curvature is ``factor`` x the first-slip curvature [N]."""
+    law = SectionLaw(shipped_cable("cardinal"), TENSION, 0.5, "sts")
+    lam = math.sqrt(TENSION / law.ei_max)
+    return factor * law.first_slip_curvature * law.ei_max * lam / math.tanh(lam * length)
+
+
+def test_sts_below_first_slip_equals_ei_max() -> None:
+    force = slip_force(factor=0.5)
+    path = load_path(force, 1, 5)
+    sts = hysteretic_beam("sts").run(path.force)
+    assert float(np.max(np.abs(sts.clamp_curvature))) < SectionLaw(shipped_cable("cardinal"), TENSION, 0.5, "sts").first_slip_curvature
+    law = SectionLaw(shipped_cable("cardinal"), TENSION, 0.5, "sts")
+    constant = Beam(ConstantSection(law.ei_max), TENSION, hysteretic_beam("sts").mesh).run(path.force)
+    # Same linear system up to the Newton tolerance (1e-7 of the load): 1e-9 of the peak.
+    assert np.allclose(sts.deflection, constant.deflection, rtol=0.0, atol=1e-9 * np.abs(constant.deflection).max())
+
+
+@pytest.mark.parametrize(
+    ("model", "options"),
+    [("sts", ModelOptions()), ("sts", ModelOptions(slip_criterion="cumulative")), ("tc", ModelOptions())],
+    ids=["sts-local", "sts-cumulative", "tc"],
+)
+def test_loop_area_equals_section_dissipation_and_loops_stabilise(model: str, options: ModelOptions) -> None:
+    force = slip_force()
+    path = load_path(force, 3, 10)
+    result = hysteretic_beam(model, options).run(path.force)
+    areas = [loop_area(result.force, result.deflection, rows) for rows in path.closed]
+    dissipated = [section_dissipation(result, rows) for rows in path.closed]
+    for area, loss in zip(areas[1:], dissipated[1:], strict=True):  # cycle 1 starts from the virgin state
+        assert area == pytest.approx(loss, rel=ENERGY_RTOL)
+        assert area > 0.0
+    assert areas[2] == pytest.approx(areas[1], rel=ENERGY_RTOL)
+    assert np.all(np.isfinite(result.deflection))
+
+
+def test_positive_force_gives_positive_deflection() -> None:
+    path = load_path(50.0, 0, 4)
+    result = hysteretic_beam("tc").run(path.force)
+    assert np.all(result.deflection > 0.0)
+    assert np.all(np.diff(result.deflection) > 0.0)
+
+
+@pytest.mark.parametrize(
+    ("fraction", "mu", "factor", "steps"),
+    [
+        (0.001, 0.5, 1.0, 5),  # H -> small
+        (0.26, 5.0, 5.0, 5),  # mu large
+        (0.26, 0.01, 5.0, 5),  # mu small
+        (0.26, 0.5, 50.0, 10),  # load 10x larger than the study's
+        (0.26, 0.5, 5.0, 1),  # very coarse steps
+        (0.26, 0.5, 5.0, 80),  # very fine steps
+    ],
+)
+def test_robustness_converges_or_fails_cleanly(fraction: float, mu: float, factor: float, steps: int) -> None:
+    """Notes §11: every run either converges to finite values or raises AnalysisError."""
+    cable = shipped_cable("cardinal")
+    tension = fraction * cable.rated_tensile_strength
+    law = SectionLaw(cable, tension, mu, "tc")
+    beam = Beam(HysteresisLaw(law), tension, make_mesh(1.0, 12, math.sqrt(law.ei_min / tension)))
+    path = load_path(slip_force(factor=factor), 1, steps)
+    try:
+        result = beam.run(path.force)
+    except AnalysisError as error:
+        assert "load step" in str(error) or "non-finite" in str(error)
+        return
+    assert np.all(np.isfinite(result.deflection))
+    assert np.all(np.isfinite(result.section_moment))
+
+
+def test_load_path_shape() -> None:
+    path = load_path(10.0, 2, 4)
+    assert path.force[:4].tolist() == [2.5, 5.0, 7.5, 10.0]
+    assert path.force.size == 4 + 2 * 16
+    assert path.force[3 + 8] == -10.0
+    assert path.closed == ((4, 20), (20, 36))
+    monotonic = load_path(10.0, 0, 4)
+    assert monotonic.force.tolist() == [2.5, 5.0, 7.5, 10.0]
+    assert monotonic.cycle.tolist() == [0, 0, 0, 0]
+
+
+def test_small_slopes_hold_for_the_study_loads() -> None:
+    """Large rotation does not matter here: at the study's largest load (clamp at 5 x first
+    slip) the slope stays below 0.03 rad, so cos(theta) - 1 and the change of the tension's
+    transverse component (~ theta^2 / 2) are below 5e-4 of the linear terms."""
+    path = load_path(slip_force(), 0, 10)
+    result = hysteretic_beam("sts").run(path.force)
+    theta = float(np.max(np.abs(result.nodal_slope)))
+    assert theta < 0.03
+    assert theta**2 / 2.0 < 5e-4
