@@ -413,6 +413,7 @@ def test_deflect_no_convergence_is_exit_1(tmp_path: Path, monkeypatch: pytest.Mo
     import cablebend.beam
 
     monkeypatch.setattr(cablebend.beam, "MAX_ITERATIONS", 0)
+    monkeypatch.setattr(cablebend.beam, "FIXED_ITERATIONS", 0)
     monkeypatch.setattr(cablebend.beam, "MAX_BISECTIONS", 1)
     target = tmp_path / "d.csv"
     code, out, err = run("deflect", "cardinal", "--length", "1", "--force", "300", "--model", "sts", "-o", str(target))
