@@ -48,10 +48,10 @@ def main() -> None:
         start = time.perf_counter()
         result = beam.run(path.force)
         wall = time.perf_counter() - start
-        print(
-            f"{model}: one cycle {wall:.2f} s wall, section law {Timed.spent:.2f} s ({100 * Timed.spent / wall:.0f} %), "
-            f"{Timed.calls} section updates of {beam.weights.size} sections, {int(result.iterations.sum())} Newton iterations"
-        )
+        share = 100 * Timed.spent / wall
+        print(f"{model}: one cycle {wall:.2f} s wall, section law {Timed.spent:.2f} s ({share:.0f} %),")
+        iterations = int(result.iterations.sum())
+        print(f"    {Timed.calls} updates of {beam.weights.size} sections, {iterations} Newton iterations")
 
 
 if __name__ == "__main__":

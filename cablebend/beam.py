@@ -43,6 +43,8 @@ RESIDUAL_RTOL = 1e-7
 ROUNDOFF_RTOL = 1e-6
 MAX_ITERATIONS = 30
 MAX_BISECTIONS = 8
+#: Relative rounding floor of a loop-area sum (see hysteresis.ENERGY_ROUNDING) [-].
+AREA_ROUNDING = 1e-9
 #: Iterations of the fixed-stiffness fallback (linear convergence, but it needs no tangent).
 FIXED_ITERATIONS = 300
 
@@ -442,7 +444,10 @@ def loop_area(force: FloatArray, deflection: FloatArray, rows: tuple[int, int]) 
     f = np.concatenate([[0.0], force])
     w = np.concatenate([[0.0], deflection])
     a, b = rows
-    return float(np.sum(0.5 * (f[a + 1 : b + 1] + f[a:b]) * np.diff(w[a : b + 1])))
+    terms = 0.5 * (f[a + 1 : b + 1] + f[a:b]) * np.diff(w[a : b + 1])
+    area = float(np.sum(terms))
+    # An elastic loop has zero area; below AREA_ROUNDING of the summed |terms| it is rounding.
+    return 0.0 if abs(area) <= AREA_ROUNDING * float(np.sum(np.abs(terms))) else area
 
 
 def section_dissipation(result: BeamResult, rows: tuple[int, int]) -> float:

@@ -38,7 +38,9 @@ def test_constant_ei_matches_closed_form_free_end(ei: float, length: float) -> N
     """Notes §10: w(L) = F/H (L - tanh(lambda L)/lambda) and the shape w(x)."""
     beam = constant_beam(ei, TENSION, length)
     result = beam.run(np.array([100.0]))
-    assert result.deflection[0] == pytest.approx(closed_form_deflection(100.0, TENSION, ei, length)[0], rel=CLOSED_FORM_RTOL)
+    assert result.deflection[0] == pytest.approx(
+        closed_form_deflection(100.0, TENSION, ei, length)[0], rel=CLOSED_FORM_RTOL
+    )
     shape = closed_form_deflection(100.0, TENSION, ei, length, beam.mesh.x)
     assert np.allclose(result.nodal_w[0], shape, rtol=0.0, atol=CLOSED_FORM_RTOL * shape.max())
     lam = math.sqrt(TENSION / ei)
@@ -58,7 +60,9 @@ def test_vanishing_stiffness_is_the_string() -> None:
     free = constant_beam(1e-6, TENSION, length).run(np.array([100.0]))
     assert free.deflection[0] == pytest.approx(100.0 * length / TENSION, rel=CLOSED_FORM_RTOL)
     pinned = constant_beam(1e-6, TENSION, length, span=span).run(np.array([100.0]))
-    assert pinned.deflection[0] == pytest.approx(100.0 * length * span / (TENSION * (length + span)), rel=CLOSED_FORM_RTOL)
+    assert pinned.deflection[0] == pytest.approx(
+        100.0 * length * span / (TENSION * (length + span)), rel=CLOSED_FORM_RTOL
+    )
 
 
 def test_mesh_convergence_orders() -> None:
@@ -97,7 +101,10 @@ def test_sts_below_first_slip_equals_ei_max() -> None:
     force = slip_force(factor=0.5)
     path = load_path(force, 1, 5)
     sts = hysteretic_beam("sts").run(path.force)
-    assert float(np.max(np.abs(sts.clamp_curvature))) < SectionLaw(shipped_cable("cardinal"), TENSION, 0.5, "sts").first_slip_curvature
+    assert (
+        float(np.max(np.abs(sts.clamp_curvature)))
+        < SectionLaw(shipped_cable("cardinal"), TENSION, 0.5, "sts").first_slip_curvature
+    )
     law = SectionLaw(shipped_cable("cardinal"), TENSION, 0.5, "sts")
     constant = Beam(ConstantSection(law.ei_max), TENSION, hysteretic_beam("sts").mesh).run(path.force)
     # Same linear system up to the Newton tolerance (1e-7 of the load): 1e-9 of the peak.

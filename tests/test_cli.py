@@ -373,7 +373,7 @@ def test_deflect_csv_shape_file_and_closed_form(tmp_path: Path) -> None:
     assert list(table[0]) == list(DEFLECT_COLUMNS)
     assert len(table) == 4 + 16
     assert {r["model"] for r in table} == {"ei-max"}
-    peak = [r for r in table if float(r["force_n"]) == 100.0][0]
+    peak = next(r for r in table if float(r["force_n"]) == 100.0)
     expected = closed_form_deflection(100.0, 39104.0, 1800.0748157360285, 1.0)[0]
     assert float(peak["deflection_m"]) == pytest.approx(expected, rel=1e-3)
     s = rows(shape.read_text(encoding="utf-8"))
@@ -383,7 +383,21 @@ def test_deflect_csv_shape_file_and_closed_form(tmp_path: Path) -> None:
 
 
 def test_deflect_negative_force_gives_negative_deflection() -> None:
-    code, out, _ = run("deflect", "cardinal", "--length", "1", "--force", "-50", "--cycles", "0", "--steps", "3", "--model", "sts", "-q")
+    code, out, _ = run(
+        "deflect",
+        "cardinal",
+        "--length",
+        "1",
+        "--force",
+        "-50",
+        "--cycles",
+        "0",
+        "--steps",
+        "3",
+        "--model",
+        "sts",
+        "-q",
+    )
     assert code == 0
     assert all(float(r["deflection_m"]) < 0.0 for r in rows(out))
 
@@ -391,7 +405,10 @@ def test_deflect_negative_force_gives_negative_deflection() -> None:
 DEFLECT_BAD = [
     (["--length", "0", "--force", "10"], "--length = 0.0: outside the allowed range (0, inf)"),
     (["--length", "1", "--force", "0"], "--force = 0.0: outside the allowed range (0, inf)"),
-    (["--length", "1", "--force", "10", "--model", "fem"], "--model = 'fem': allowed values are tc, sts, ei-max, ei-min"),
+    (
+        ["--length", "1", "--force", "10", "--model", "fem"],
+        "--model = 'fem': allowed values are tc, sts, ei-max, ei-min",
+    ),
     (["--length", "1", "--force", "10", "--elements", "1"], "--elements = 1: outside the allowed range [2, 2000]"),
     (["--length", "1", "--force", "10", "--steps", "0"], "--steps = 0: outside the allowed range [1, inf)"),
     (["--length", "1", "--force", "10", "--span-beyond", "-2"], "--span-beyond = -2.0"),
@@ -416,7 +433,7 @@ def test_deflect_no_convergence_is_exit_1(tmp_path: Path, monkeypatch: pytest.Mo
     monkeypatch.setattr(cablebend.beam, "FIXED_ITERATIONS", 0)
     monkeypatch.setattr(cablebend.beam, "MAX_BISECTIONS", 1)
     target = tmp_path / "d.csv"
-    code, out, err = run("deflect", "cardinal", "--length", "1", "--force", "300", "--model", "sts", "-o", str(target))
+    code, _out, err = run("deflect", "cardinal", "--length", "1", "--force", "300", "--model", "sts", "-o", str(target))
     assert code == 1
     assert "no convergence at load step 1" in err
     assert "use more --steps" in err

@@ -23,8 +23,18 @@ def test_schema_reference_is_current() -> None:
 
 
 def test_cli_reference_lists_every_column() -> None:
-    from cablebend.tables import DAMPING_COLUMNS, EI_COLUMNS, ENERGY_COLUMNS, LOOP_COLUMNS, SHOW_COLUMNS
+    from cablebend.tables import (
+        DAMPING_COLUMNS,
+        DEFLECT_COLUMNS,
+        EI_COLUMNS,
+        ENERGY_COLUMNS,
+        LOOP_COLUMNS,
+        SHAPE_COLUMNS,
+        SHOW_COLUMNS,
+    )
 
     text = (ROOT / "docs" / "cli.md").read_text(encoding="utf-8")
-    for column in EI_COLUMNS + SHOW_COLUMNS + LOOP_COLUMNS + ENERGY_COLUMNS + DAMPING_COLUMNS:
+    for column in (
+        EI_COLUMNS + SHOW_COLUMNS + LOOP_COLUMNS + ENERGY_COLUMNS + DAMPING_COLUMNS + DEFLECT_COLUMNS + SHAPE_COLUMNS
+    ):
         assert f"`{column}`" in text or column in text

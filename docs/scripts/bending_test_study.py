@@ -13,8 +13,6 @@ from __future__ import annotations
 import math
 import time
 
-import numpy as np
-
 from cablebend.beam import Beam, ConstantSection, load_path, loop_area, make_mesh
 from cablebend.conductor import load_conductor
 from cablebend.hysteresis import HysteresisLaw
@@ -58,7 +56,9 @@ def main() -> None:
                 f = result.force[a - 1 : b]
                 slope = (f.max() - f.min()) / (w.max() - w.min())
                 area = loop_area(result.force, result.deflection, path.closed[-1])
-                print(f"| {fraction:.0%} | {length:g} | {force:.0f} | {label} | {slope / 1e3:.2f} | {area * 1e3:.2f} | {elapsed:.1f} |")
+                print(
+                    f"| {fraction:.0%} | {length:g} | {force:.0f} | {label} | {slope / 1e3:.2f} | {area * 1e3:.2f} | {elapsed:.1f} |"
+                )
 
 
 if __name__ == "__main__":
