@@ -41,14 +41,22 @@ def table_text(table: Table) -> str:
 
 
 def write_table(table: Table, path: Path | None, stdout: TextIO) -> None:
-    """Write the CSV to ``path`` atomically, or to ``stdout`` when path is None."""
+    """Write the CSV to ``path`` atomically (a complete file or none), or to ``stdout``."""
     text = table_text(table)
     if path is None:
         stdout.write(text)
         stdout.flush()
         return
-    path = Path(path)
-    directory = path.parent if str(path.parent) else Path(".")
+    # Write through symlinks to their target, and straight into anything that is not a
+    # regular file (/dev/null, /dev/stdout, a FIFO): replacing those would destroy them.
+    path = Path(os.path.realpath(path))
+    if path.exists() and not path.is_file():
+        if path.is_dir():
+            raise IsADirectoryError(21, "Is a directory", str(path))
+        with open(path, "w", encoding="utf-8", newline="") as out:
+            out.write(text)
+        return
+    directory = path.parent
     handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
     try:
         with os.fdopen(handle, "w", encoding="utf-8", newline="") as out:

@@ -438,3 +438,28 @@ def test_deflect_no_convergence_is_exit_1(tmp_path: Path, monkeypatch: pytest.Mo
     assert "no convergence at load step 1" in err
     assert "use more --steps" in err
     assert not target.exists()
+
+
+def test_output_through_symlink_and_into_a_fifo(tmp_path: Path) -> None:
+    """-o follows a symlink to its file, and writes into a non-regular file (a FIFO, as
+    /dev/stdout or /dev/null would be) instead of replacing it."""
+    import threading
+
+    real = tmp_path / "real.csv"
+    real.write_text("old\n", encoding="utf-8")
+    link = tmp_path / "link.csv"
+    link.symlink_to(real)
+    code, _, _ = run("ei", "cardinal", "--points", "2", "-o", str(link), "-q")
+    assert code == 0
+    assert link.is_symlink()
+    assert real.read_text(encoding="utf-8").startswith("model,")
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    received: list[str] = []
+    reader = threading.Thread(target=lambda: received.append(fifo.read_text(encoding="utf-8")))
+    reader.start()
+    code, _, _ = run("ei", "cardinal", "--points", "2", "-o", str(fifo), "-q")
+    reader.join(timeout=10)
+    assert code == 0
+    assert received and received[0].startswith("model,")
+    assert not fifo.is_file()
