@@ -43,6 +43,10 @@ RESIDUAL_RTOL = 1e-7
 ROUNDOFF_RTOL = 1e-6
 MAX_ITERATIONS = 30
 MAX_BISECTIONS = 8
+#: A Newton step is accepted unless it multiplies the residual norm by more than this; a
+#: strictly decreasing line search halved most steps across slip events and took 2.7x more
+#: section updates (benchmarks/bench_beam.py: TC cycle 5.4 s -> 1.2 s).
+LINE_SEARCH_GROWTH = 10.0
 #: Relative rounding floor of a loop-area sum (see hysteresis.ENERGY_ROUNDING) [-].
 AREA_ROUNDING = 1e-9
 #: Iterations of the fixed-stiffness fallback (linear convergence, but it needs no tangent).
@@ -320,13 +324,13 @@ class Beam:
             ):
                 return trial_u, update.state, update.moment, iteration - 1
             step = 1.0
-            for _ in range(6):  # backtracking line search on the residual norm
+            for _ in range(6):  # backtracking only when the full step makes the residual explode
                 cand = trial_u.copy()
                 cand[free] += step * du
                 cand_update = self.section.update(state, self.curvatures(cand))
                 cand_r = (self._forces(cand_update.moment, cand) - ext)[free]
                 cand_norm = float(np.linalg.norm(cand_r))
-                if cand_norm < norm or step < 0.1:
+                if cand_norm < LINE_SEARCH_GROWTH * norm or step < 0.1:
                     break
                 step *= 0.5
             trial_u, update, r, norm = cand, cand_update, cand_r, cand_norm
