@@ -23,13 +23,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Literal, Protocol
+from typing import Any, Protocol
 
 import numpy as np
 
 from cablebend.errors import AnalysisError
 from cablebend.geometry import FloatArray
-from cablebend.hysteresis import HysteresisLaw
 
 #: Gauss–Lobatto points and weights on [0, 1]: exact for cubics, and the end points give the
 #: clamp section itself.
@@ -57,6 +56,7 @@ class SectionModel(Protocol):
     """What the beam needs from a section law (hysteresis.HysteresisLaw or ConstantSection)."""
 
     ei_min: float
+    ei_max: float
 
     def initial_state(self, sections: int) -> Any: ...
 
@@ -81,6 +81,7 @@ class ConstantSection:
     def __init__(self, ei: float) -> None:
         self.ei = float(ei)
         self.ei_min = float(ei)
+        self.ei_max = float(ei)
 
     def initial_state(self, sections: int) -> _ConstantState:
         return _ConstantState(np.zeros(sections))
@@ -223,6 +224,7 @@ class Beam:
         fixed = [0, 1] + ([2 * (self.nodes - 1)] if mesh.pinned_end else [])
         self.free = np.setdiff1d(np.arange(ndof), fixed)
         self.load_dof = 2 * mesh.load_node
+        self._fixed: FloatArray | None = None
 
     # ------------------------------------------------------------------ kinematics
     def deflection_at_sections(self, w: FloatArray, slope: FloatArray) -> FloatArray:
@@ -258,12 +260,11 @@ class Beam:
         return k
 
     def _fixed_stiffness(self) -> FloatArray:
-        """Stiffness with the largest section stiffness at every point (free dofs) [N/m]."""
-        if getattr(self, "_fixed", None) is None:
-            ei = getattr(self.section, "ei_max", None) or getattr(getattr(self.section, "law", None), "ei_max", None)
-            value = float(ei) if ei is not None else self.section.ei_min
-            self._fixed = self._stiffness(np.full(self.weights.size, value))[np.ix_(self.free, self.free)]
-        return np.asarray(self._fixed, dtype=np.float64)
+        """Stiffness with EI_max at every section (free dofs), computed once [N/m]."""
+        if self._fixed is None:
+            tangent = np.full(self.weights.size, self.section.ei_max)
+            self._fixed = self._stiffness(tangent)[np.ix_(self.free, self.free)]
+        return self._fixed
 
     def _bounded_tangent(self, update: Any, kappa_c: FloatArray, moment_c: FloatArray, kappa: FloatArray) -> FloatArray:
         """The section tangent where it is >= EI_min; elsewhere the incremental secant
@@ -479,16 +480,3 @@ def closed_form_deflection(
     grow = 2.0 * np.exp(lx - 2.0 * ll) / (1.0 + math.exp(-2.0 * ll))
     value = xs - (0.5 * (grow - np.exp(-lx) * (1.0 + t)) + t) / lam
     return np.asarray(force / tension * value, dtype=np.float64)
-
-
-ModelKind = Literal["tc", "sts", "ei-max", "ei-min"]
-
-
-def section_for(law: HysteresisLaw | None, kind: ModelKind, ei_min: float, ei_max: float) -> SectionModel:
-    """The section model of a ``--model`` choice."""
-    if kind == "ei-max":
-        return ConstantSection(ei_max)
-    if kind == "ei-min":
-        return ConstantSection(ei_min)
-    assert law is not None
-    return law

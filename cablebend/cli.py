@@ -105,6 +105,18 @@ def cases_for(conductor: Conductor, model: str, tension: str, mu: str | None) ->
     return build_cases(models, tensions, mus)
 
 
+def prepare(
+    conductor: str, model: str, tension: str, mu: str | None, *choices: object
+) -> tuple[Conductor, list[Case], ModelOptions]:
+    """Load the conductor and build the cases and model options of the shared option set
+    (``choices`` are the arguments of :func:`model_options`, in order)."""
+    from cablebend.conductor import load_conductor
+
+    desc = load_conductor(conductor)
+    cases = cases_for(desc, model, tension, mu)
+    return desc, cases, model_options(*choices)  # type: ignore[arg-type]
+
+
 def _say(quiet: bool, message: str) -> None:
     if not quiet:
         print(message, file=sys.stderr)
@@ -167,15 +179,13 @@ def ei(
 
     def body() -> None:
         start = time.perf_counter()
-        from cablebend.conductor import load_conductor
         from cablebend.io import write_table
         from cablebend.tables import curvature_grid, ei_table
 
-        desc = load_conductor(conductor)
-        cases = cases_for(desc, model, tension, mu)
-        options = model_options(
-            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg
-        )
+        desc, cases, options = prepare(
+            conductor, model, tension, mu,
+            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg,
+        )  # fmt: skip
         grid = curvature_grid(kappa_min, kappa_max, points)
         table = ei_table(desc.to_cable(), cases, grid, options)
         write_table(table, output, sys.stdout)
@@ -212,15 +222,13 @@ def show(
     """
 
     def body() -> None:
-        from cablebend.conductor import load_conductor
         from cablebend.io import write_table
         from cablebend.tables import show_table
 
-        desc = load_conductor(conductor)
-        cases = cases_for(desc, model, tension, mu)
-        options = model_options(
-            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg
-        )
+        desc, cases, options = prepare(
+            conductor, model, tension, mu,
+            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg,
+        )  # fmt: skip
         table = show_table(desc.to_cable(), cases, options)
         write_table(table, output, sys.stdout)
         first = table.data
@@ -317,15 +325,13 @@ def loop(
 
     def body() -> None:
         start = time.perf_counter()
-        from cablebend.conductor import load_conductor
         from cablebend.io import read_history, write_table
         from cablebend.tables import check_cycle_options, loop_tables
 
-        desc = load_conductor(conductor)
-        cases = cases_for(desc, model, tension, mu)
-        options = model_options(
-            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg
-        )
+        desc, cases, options = prepare(
+            conductor, model, tension, mu,
+            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg,
+        )  # fmt: skip
         if (amplitude is None) == (history is None):
             raise InputError("give exactly one of --amplitude K or --history FILE")
         path_values = None
@@ -390,15 +396,13 @@ def damping(
 
     def body() -> None:
         start = time.perf_counter()
-        from cablebend.conductor import load_conductor
         from cablebend.io import write_table
         from cablebend.tables import check_cycle_options, damping_table, parse_amplitudes
 
-        desc = load_conductor(conductor)
-        cases = cases_for(desc, model, tension, mu)
-        options = model_options(
-            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg
-        )
+        desc, cases, options = prepare(
+            conductor, model, tension, mu,
+            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg,
+        )  # fmt: skip
         values = parse_amplitudes(amplitudes)
         check_cycle_options(cycles, points_per_cycle, minimum_cycles=2)
         table = damping_table(desc.to_cable(), cases, options, values, cycles, points_per_cycle)
@@ -448,16 +452,14 @@ def deflect(
 
     def body() -> None:
         start = time.perf_counter()
-        from cablebend.conductor import load_conductor
         from cablebend.io import write_table
         from cablebend.tables import DEFLECT_MODELS, deflect_tables
 
-        desc = load_conductor(conductor)
         chosen = _choice("--model", model, DEFLECT_MODELS)
-        cases = cases_for(desc, "sts" if chosen.startswith("ei") else chosen, tension, mu)
-        options = model_options(
-            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg
-        )
+        desc, cases, options = prepare(
+            conductor, "sts" if chosen.startswith("ei") else chosen, tension, mu,
+            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg,
+        )  # fmt: skip
         for name, value in (("--length", length), ("--force", abs(force))):
             if not (value > 0.0 and math.isfinite(value)):
                 raise InputError(f"{name} = {value!r}: outside the allowed range (0, inf)")

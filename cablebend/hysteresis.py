@@ -135,6 +135,7 @@ class HysteresisLaw:
         self.law = law
         wires, mirror = law.wires, law.mirror
         self.ei_min = law.ei_min
+        self.ei_max = law.ei_max
         self.stick = wires.stick
         self.lever = wires.lever
         compliant = wires.compliant if law.model == "tc" else np.zeros_like(wires.compliant)

@@ -421,7 +421,7 @@ def deflect_tables(
         layer = math.sqrt(law.ei_min / case.tension)
         beam = Beam(section, case.tension, make_mesh(length, elements, layer, span_beyond))  # type: ignore[arg-type]
         result = beam.run(path.force)
-        keys = {"model": model, "tension_n": case.tension, "tension_rts": case.tension_rts, "mu": case.mu}
+        keys = _keys(case) | {"model": model}
         table.extend(
             **keys,
             length_m=length,
