@@ -482,3 +482,74 @@ def deflect(
         _say(quiet, f"cablebend deflect: {len(cases)} case(s) in {time.perf_counter() - start:.2f} s")
 
     _run(body)
+
+
+@app.command()
+def compare(
+    new: Annotated[Path, typer.Argument(help="The new CSV table.")],
+    reference: Annotated[Path, typer.Argument(help="The reference CSV table.")],
+    rtol: Annotated[float, typer.Option("--rtol", help="Relative tolerance.")] = 1e-6,
+    atol: Annotated[float, typer.Option("--atol", help="Absolute tolerance.")] = 1e-12,
+    columns: Annotated[
+        str | None, typer.Option("--columns", help="Comma-separated columns to compare (default: all but the keys).")
+    ] = None,
+    quiet: QuietOpt = False,
+) -> None:
+    """Regression check of two CSV tables: exit 0 within tolerance, 1 outside, 2 if they do not match in shape.
+
+    Rows are matched on the key columns and their order within a case; |new - ref| <= atol + rtol |ref|.
+
+    Example: cablebend compare ei.csv reference/ei.csv --rtol 1e-9
+    """
+
+    def body() -> None:
+        from cablebend.compare import compare_tables
+
+        chosen = [c.strip() for c in columns.split(",")] if columns else None
+        result = compare_tables(new, reference, rtol, atol, chosen)
+        if not quiet:
+            print(f"{'column':<28} {'case':<34} {'row':>5} {'new':>24} {'reference':>24} {'abs':>10} {'rel':>10}",
+                  file=sys.stderr)  # fmt: skip
+            for d in result.worst:
+                print(f"{d.column:<28} {d.key:<34} {d.row:>5} {d.new:>24} {d.reference:>24} "
+                      f"{d.absolute:>10.3g} {d.relative:>10.3g}", file=sys.stderr)  # fmt: skip
+            verdict = "within tolerance" if result.ok else f"{result.failures} value(s) outside tolerance"
+            print(f"cablebend compare: {result.compared} values, {verdict} (rtol {rtol:g}, atol {atol:g})",
+                  file=sys.stderr)  # fmt: skip
+        if not result.ok:
+            raise typer.Exit(1)
+
+    _run(body)
+
+
+TEMPLATE_HEADER = """# cablebend conductor description (template written by `cablebend init`).
+# Units are in the key names: mm, GPa, MPa, kN, deg. Give lay_angle_deg OR lay_length_mm per
+# layer; adjacent layers must have opposite lay directions. Every figure needs a source in
+# [sources]; list the figures that are assumptions. Check with: cablebend validate FILE
+"""
+
+
+@app.command()
+def init(
+    name: Annotated[str, typer.Argument(help="Name of the new conductor.")],
+    output: OutputOpt = None,
+    quiet: QuietOpt = False,
+) -> None:
+    """Write a template conductor description (TOML) that validates as written.
+
+    Example: cablebend init mycable -o mycable.toml
+    """
+
+    def body() -> None:
+        from cablebend.conductor import conductor_to_toml, template_conductor
+
+        text = TEMPLATE_HEADER + conductor_to_toml(template_conductor(name))
+        if output is None:
+            sys.stdout.write(text)
+        else:
+            from cablebend.io import write_text
+
+            write_text(text, output)
+        _say(quiet, f"cablebend init: template '{name}' written{'' if output is None else f' to {output}'}")
+
+    _run(body)

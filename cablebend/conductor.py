@@ -328,3 +328,36 @@ def load_conductor(spec: str | Path) -> Conductor:
         return read_conductor(candidate)
     names = ", ".join(shipped_names())
     raise InputError(f"CONDUCTOR = {text!r}: not a shipped conductor ({names}) nor a file path")
+
+
+def template_conductor(name: str) -> Conductor:
+    """A valid starting point: a 1 + 6 + 12 all-aluminium strand with placeholder sources.
+
+    Raises:
+        InputError: for an empty name.
+    """
+    if not name.strip():
+        raise InputError("NAME = '': give a non-empty conductor name")
+    wire = {"wire_diameter_mm": 3.0, "youngs_modulus_gpa": 69.0, "poisson_ratio": 0.33, "material": "aluminium"}
+    data = {
+        "name": name,
+        "description": "TEMPLATE: replace with the designation, standard and construction",
+        "rated_tensile_strength_kn": 30.0,
+        "friction_coefficient": 0.5,
+        "default_bearing_yield_mpa": DEFAULT_BEARING_YIELD_MPA,
+        "sources": {
+            "geometry": "TEMPLATE: data sheet or standard",
+            "youngs_modulus": "TEMPLATE",
+            "poisson_ratio": "TEMPLATE: 0.33 is typical for aluminium",
+            "rated_tensile_strength": "TEMPLATE",
+            "friction_coefficient": "TEMPLATE: 0.5 is the project default",
+            "bearing_yield": "TEMPLATE: 240 MPa as in the TC paper",
+            "assumptions": ["every figure of this template is a placeholder"],
+        },
+        "core": dict(wire),
+        "layers": [
+            {**wire, "wire_count": 6, "lay_angle_deg": 8.0, "lay_direction": "left"},
+            {**wire, "wire_count": 12, "lay_angle_deg": 12.0, "lay_direction": "right"},
+        ],
+    }
+    return parse_conductor(data, "template")

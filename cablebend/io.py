@@ -47,6 +47,11 @@ def write_table(table: Table, path: Path | None, stdout: TextIO) -> None:
         stdout.write(text)
         stdout.flush()
         return
+    write_text(text, path)
+
+
+def write_text(text: str, path: Path) -> None:
+    """Write ``text`` to ``path`` atomically; into non-regular files directly."""
     # Write through symlinks to their target, and straight into anything that is not a
     # regular file (/dev/null, /dev/stdout, a FIFO): replacing those would destroy them.
     path = Path(os.path.realpath(path))

@@ -192,7 +192,9 @@ def test_low_tension_paper_reading_warns_on_stderr() -> None:
     assert len(rows(out)) == 3
 
 
-@pytest.mark.parametrize("command", ["ei", "show", "conductors", "validate", "loop", "damping", "deflect"])
+@pytest.mark.parametrize(
+    "command", ["ei", "show", "conductors", "validate", "loop", "damping", "deflect", "compare", "init"]
+)
 def test_every_command_help_has_an_example(command: str) -> None:
     code, out, _ = run(command, "--help")
     assert code == 0
