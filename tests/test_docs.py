@@ -38,3 +38,36 @@ def test_cli_reference_lists_every_column() -> None:
         EI_COLUMNS + SHOW_COLUMNS + LOOP_COLUMNS + ENERGY_COLUMNS + DAMPING_COLUMNS + DEFLECT_COLUMNS + SHAPE_COLUMNS
     ):
         assert f"`{column}`" in text or column in text
+
+
+def load_script(name: str):  # type: ignore[no-untyped-def]
+    script = ROOT / "docs" / "scripts" / name
+    spec = importlib.util.spec_from_file_location(name.removesuffix(".py"), script)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_cli_reference_is_current_and_every_command_has_help() -> None:
+    import typer
+
+    from cablebend.cli import app
+
+    text = (ROOT / "docs" / "cli-reference.md").read_text(encoding="utf-8")
+    assert text == load_script("cli_doc.py").render() + "\n", (
+        "run: python docs/scripts/cli_doc.py > docs/cli-reference.md"
+    )
+    group = typer.main.get_command(app)
+    ctx = group.make_context("cablebend", [], resilient_parsing=True)
+    for name in group.list_commands(ctx):  # type: ignore[attr-defined]
+        command = group.get_command(ctx, name)  # type: ignore[attr-defined]
+        assert command.help, f"{name} has no help"
+        assert f"## cablebend {name}" in text
+        assert f"Example: cablebend {name}" in command.help
+
+
+def test_nomenclature_is_current() -> None:
+    from cablebend.nomenclature import render
+
+    assert (ROOT / "docs" / "nomenclature.md").read_text(encoding="utf-8") == render()
