@@ -61,6 +61,14 @@ PhaseOpt = Annotated[
 ]
 OutputOpt = Annotated[Path | None, typer.Option("-o", "--output", help="Write the CSV here instead of stdout.")]
 QuietOpt = Annotated[bool, typer.Option("--quiet", "-q", help="No messages on stderr.")]
+PlotOpt = Annotated[Path | None, typer.Option("--plot", help="Also draw the table into this .png or .svg file.")]
+
+
+def _check_plot(plot: Path | None) -> None:
+    if plot is not None:
+        from cablebend.plots import check_target
+
+        check_target(plot)
 
 
 def _choice(option: str, value: str, allowed: tuple[str, ...]) -> str:
@@ -170,6 +178,7 @@ def ei(
     kappa_max: Annotated[float, typer.Option("--kappa-max", help="Largest curvature [1/m].")] = 0.3,
     points: Annotated[int, typer.Option("--points", help="Log-spaced curvature points.")] = 121,
     output: OutputOpt = None,
+    plot: PlotOpt = None,
     quiet: QuietOpt = False,
 ) -> None:
     """Moment-curvature law M(kappa) and tangent/secant EI(kappa) as long-format CSV.
@@ -187,8 +196,13 @@ def ei(
             slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg,
         )  # fmt: skip
         grid = curvature_grid(kappa_min, kappa_max, points)
+        _check_plot(plot)
         table = ei_table(desc.to_cable(), cases, grid, options)
         write_table(table, output, sys.stdout)
+        if plot is not None:
+            from cablebend.plots import ei_figure, save
+
+            save(ei_figure(table, desc.name), plot)
         for note in table.notes:
             _say(quiet, f"cablebend: {note}")
         _say(
@@ -313,6 +327,7 @@ def loop(
     energy_out: Annotated[
         Path | None, typer.Option("--energy-out", help="Write the energy per cycle (CSV) here.")
     ] = None,
+    plot: PlotOpt = None,
     quiet: QuietOpt = False,
 ) -> None:
     """Moment-curvature hysteresis loops along cycles or an arbitrary curvature history.
@@ -348,6 +363,7 @@ def loop(
             check_cycle_options(cycles, points_per_cycle)
         import numpy as np
 
+        _check_plot(plot)
         table, energy = loop_tables(
             desc.to_cable(), cases, options, amplitude, mean, cycles, points_per_cycle,
             None if path_values is None else np.array(path_values),
@@ -355,6 +371,10 @@ def loop(
         write_table(table, output, sys.stdout)
         if energy_out is not None:
             write_table(energy, energy_out, sys.stdout)
+        if plot is not None:
+            from cablebend.plots import loop_figure, save
+
+            save(loop_figure(table, desc.name), plot)
         last = energy.data["energy_j_per_m"][-1] if energy.rows else None
         summary = f", last cycle {last:.6g} J/m" if last is not None else ""
         _say(
@@ -387,6 +407,7 @@ def damping(
     bearing_yield: YieldOpt = True,
     phase_deg: PhaseOpt = None,
     output: OutputOpt = None,
+    plot: PlotOpt = None,
     quiet: QuietOpt = False,
 ) -> None:
     """Stabilised energy dissipated per cycle against curvature amplitude (self-damping).
@@ -405,8 +426,13 @@ def damping(
         )  # fmt: skip
         values = parse_amplitudes(amplitudes)
         check_cycle_options(cycles, points_per_cycle, minimum_cycles=2)
+        _check_plot(plot)
         table = damping_table(desc.to_cable(), cases, options, values, cycles, points_per_cycle)
         write_table(table, output, sys.stdout)
+        if plot is not None:
+            from cablebend.plots import damping_figure, save
+
+            save(damping_figure(table, desc.name), plot)
         _say(
             quiet,
             f"cablebend damping: {desc.name}, {len(cases)} case(s) x {values.size} amplitudes "
@@ -443,6 +469,7 @@ def deflect(
     shape_out: Annotated[
         Path | None, typer.Option("--shape-out", help="Write the deflected shapes at the load peaks (CSV) here.")
     ] = None,
+    plot: PlotOpt = None,
     quiet: QuietOpt = False,
 ) -> None:
     """Papailiou's bending test: tensioned conductor, clamped, transverse load F at L, cycled.
@@ -471,12 +498,17 @@ def deflect(
             raise InputError(f"--elements = {elements!r}: outside the allowed range [2, 2000]")
         if steps < 1:
             raise InputError(f"--steps = {steps!r}: outside the allowed range [1, inf)")
+        _check_plot(plot)
         table, shape, summary = deflect_tables(
             desc.to_cable(), cases, chosen, options, length, force, cycles, span_beyond, elements, steps
         )
         write_table(table, output, sys.stdout)
         if shape_out is not None:
             write_table(shape, shape_out, sys.stdout)
+        if plot is not None:
+            from cablebend.plots import deflect_figure, save
+
+            save(deflect_figure(table, shape, desc.name, near=min(length, 0.5)), plot)
         for line in summary.lines:
             _say(quiet, f"cablebend deflect: {desc.name}, {line}")
         _say(quiet, f"cablebend deflect: {len(cases)} case(s) in {time.perf_counter() - start:.2f} s")

@@ -52,20 +52,25 @@ def write_table(table: Table, path: Path | None, stdout: TextIO) -> None:
 
 def write_text(text: str, path: Path) -> None:
     """Write ``text`` to ``path`` atomically; into non-regular files directly."""
+    write_bytes(text.encode("utf-8"), path)
+
+
+def write_bytes(data: bytes, path: Path) -> None:
+    """Write ``data`` to ``path`` atomically; into non-regular files directly."""
     # Write through symlinks to their target, and straight into anything that is not a
     # regular file (/dev/null, /dev/stdout, a FIFO): replacing those would destroy them.
     path = Path(os.path.realpath(path))
     if path.exists() and not path.is_file():
         if path.is_dir():
             raise IsADirectoryError(21, "Is a directory", str(path))
-        with open(path, "w", encoding="utf-8", newline="") as out:
-            out.write(text)
+        with open(path, "wb") as raw:
+            raw.write(data)
         return
     directory = path.parent
     handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
     try:
-        with os.fdopen(handle, "w", encoding="utf-8", newline="") as out:
-            out.write(text)
+        with os.fdopen(handle, "wb") as binary:
+            binary.write(data)
         os.replace(temporary, path)
     except BaseException:
         Path(temporary).unlink(missing_ok=True)
