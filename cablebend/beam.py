@@ -22,6 +22,7 @@ AnalysisError naming the load step.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Protocol
 
@@ -339,8 +340,12 @@ class Beam:
                 break
         raise _NoConvergenceError
 
-    def run(self, forces: FloatArray) -> BeamResult:
+    def run(self, forces: FloatArray, progress: Callable[[int], None] | None = None) -> BeamResult:
         """Follow the load path ``forces`` (starting from the unloaded beam) [N].
+
+        Args:
+            forces: Load at each step [N].
+            progress: Called with the number of completed steps (for progress bars).
 
         Raises:
             AnalysisError: when an increment does not converge after MAX_BISECTIONS halvings.
@@ -382,6 +387,8 @@ class Beam:
             w_out[i] = u[0::2]
             t_out[i] = u[1::2]
             iterations[i] = total_iter
+            if progress is not None:
+                progress(i + 1)
             if not (np.all(np.isfinite(moment_c)) and np.all(np.isfinite(u))):
                 raise AnalysisError(f"non-finite state at load step {i + 1}; use more --steps or a smaller --force")
         return BeamResult(

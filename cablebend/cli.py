@@ -13,7 +13,7 @@ import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, TypeVar
+from typing import TYPE_CHECKING, Annotated, Any, TypeVar
 
 import typer
 
@@ -123,6 +123,29 @@ def prepare(
     desc = load_conductor(conductor)
     cases = cases_for(desc, model, tension, mu)
     return desc, cases, model_options(*choices)  # type: ignore[arg-type]
+
+
+class _Progress:
+    """A rich progress bar on stderr, shown only when stderr is a terminal and not --quiet."""
+
+    def __init__(self, quiet: bool, description: str) -> None:
+        self.bar: Any = None
+        self.task: Any = None
+        if not quiet and sys.stderr.isatty():
+            from rich.console import Console
+            from rich.progress import Progress
+
+            self.bar = Progress(console=Console(stderr=True), transient=True)
+            self.task = self.bar.add_task(description, total=None)
+            self.bar.start()
+
+    def __call__(self, done: int, total: int) -> None:
+        if self.bar is not None:
+            self.bar.update(self.task, completed=done, total=total)
+
+    def stop(self) -> None:
+        if self.bar is not None:
+            self.bar.stop()
 
 
 def _say(quiet: bool, message: str) -> None:
@@ -499,9 +522,13 @@ def deflect(
         if steps < 1:
             raise InputError(f"--steps = {steps!r}: outside the allowed range [1, inf)")
         _check_plot(plot)
-        table, shape, summary = deflect_tables(
-            desc.to_cable(), cases, chosen, options, length, force, cycles, span_beyond, elements, steps
-        )
+        bar = _Progress(quiet, f"deflect {desc.name}")
+        try:
+            table, shape, summary = deflect_tables(
+                desc.to_cable(), cases, chosen, options, length, force, cycles, span_beyond, elements, steps, bar
+            )
+        finally:
+            bar.stop()
         write_table(table, output, sys.stdout)
         if shape_out is not None:
             write_table(shape, shape_out, sys.stdout)

@@ -8,7 +8,7 @@ Column sets are documented in docs/cli.md and changes are recorded in CHANGELOG.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -401,6 +401,7 @@ def deflect_tables(
     span_beyond: float | None = None,
     elements: int = ELEMENTS,
     steps: int = STEPS,
+    progress: Callable[[int, int], None] | None = None,
 ) -> tuple[Table, Table, DeflectSummary]:
     """Load–deflection history and deflected shapes at the load peaks, for every case."""
     from cablebend.beam import Beam, ConstantSection, load_path, loop_area, make_mesh
@@ -410,7 +411,8 @@ def deflect_tables(
     shape = Table(SHAPE_COLUMNS)
     summary = DeflectSummary()
     path = load_path(force, cycles, steps)
-    for case in cases:
+    total = len(cases) * path.force.size
+    for number, case in enumerate(cases):
         law = SectionLaw(cable, case.tension, case.mu, "sts" if model.startswith("ei") else case.model, options)
         if model == "ei-max":
             section: object = ConstantSection(law.ei_max)
@@ -420,7 +422,13 @@ def deflect_tables(
             section = HysteresisLaw(law)
         layer = math.sqrt(law.ei_min / case.tension)
         beam = Beam(section, case.tension, make_mesh(length, elements, layer, span_beyond))  # type: ignore[arg-type]
-        result = beam.run(path.force)
+        done = number * path.force.size
+
+        def step(i: int, done: int = done) -> None:
+            if progress is not None:
+                progress(done + i, total)
+
+        result = beam.run(path.force, step)
         keys = _keys(case) | {"model": model}
         table.extend(
             **keys,
