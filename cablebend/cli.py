@@ -148,6 +148,19 @@ class _Progress:
             self.bar.stop()
 
 
+def _summary(
+    quiet: bool, command: str, name: str, cases: list[Case], what: str, start: float, model: str | None = None
+) -> None:
+    """The one-line summary on stderr: command, conductor, model, cases, what ran, wall time."""
+    models = model or ",".join(dict.fromkeys(c.model for c in cases))
+    tensions = len({c.tension for c in cases})
+    mus = len({c.mu for c in cases})
+    elapsed = time.perf_counter() - start
+    _say(
+        quiet, f"cablebend {command}: {name}, model {models}, {tensions} tension(s) x {mus} mu: {what}, {elapsed:.2f} s"
+    )
+
+
 def _say(quiet: bool, message: str) -> None:
     if not quiet:
         print(message, file=sys.stderr)
@@ -228,11 +241,7 @@ def ei(
             save(ei_figure(table, desc.name), plot)
         for note in table.notes:
             _say(quiet, f"cablebend: {note}")
-        _say(
-            quiet,
-            f"cablebend ei: {desc.name}, {len(cases)} case(s) x {points} curvatures, "
-            f"{table.rows} rows in {time.perf_counter() - start:.2f} s",
-        )
+        _summary(quiet, "ei", desc.name, cases, f"{points} curvatures, {table.rows} rows", start)
 
     _run(body)
 
@@ -259,6 +268,7 @@ def show(
     """
 
     def body() -> None:
+        start = time.perf_counter()
         from cablebend.io import write_table
         from cablebend.tables import show_table
 
@@ -269,11 +279,8 @@ def show(
         table = show_table(desc.to_cable(), cases, options)
         write_table(table, output, sys.stdout)
         first = table.data
-        _say(
-            quiet,
-            f"cablebend show: {desc.name}: EI_min = {first['ei_min_n_m2'][0]:.6g} N m2, "
-            f"EI_max = {first['ei_max_n_m2'][0]:.6g} N m2",
-        )
+        bounds = f"EI_min = {first['ei_min_n_m2'][0]:.6g} N m2, EI_max = {first['ei_max_n_m2'][0]:.6g} N m2"
+        _summary(quiet, "show", desc.name, cases, f"{table.rows} layer rows, {bounds}", start)
 
     _run(body)
 
@@ -400,11 +407,7 @@ def loop(
             save(loop_figure(table, desc.name), plot)
         last = energy.data["energy_j_per_m"][-1] if energy.rows else None
         summary = f", last cycle {last:.6g} J/m" if last is not None else ""
-        _say(
-            quiet,
-            f"cablebend loop: {desc.name}, {len(cases)} case(s), {table.rows} rows{summary} "
-            f"in {time.perf_counter() - start:.2f} s",
-        )
+        _summary(quiet, "loop", desc.name, cases, f"{table.rows} rows{summary}", start)
 
     _run(body)
 
@@ -450,17 +453,17 @@ def damping(
         values = parse_amplitudes(amplitudes)
         check_cycle_options(cycles, points_per_cycle, minimum_cycles=2)
         _check_plot(plot)
-        table = damping_table(desc.to_cable(), cases, options, values, cycles, points_per_cycle)
+        bar = _Progress(quiet, f"damping {desc.name}")
+        try:
+            table = damping_table(desc.to_cable(), cases, options, values, cycles, points_per_cycle, bar)
+        finally:
+            bar.stop()
         write_table(table, output, sys.stdout)
         if plot is not None:
             from cablebend.plots import damping_figure, save
 
             save(damping_figure(table, desc.name), plot)
-        _say(
-            quiet,
-            f"cablebend damping: {desc.name}, {len(cases)} case(s) x {values.size} amplitudes "
-            f"in {time.perf_counter() - start:.2f} s",
-        )
+        _summary(quiet, "damping", desc.name, cases, f"{values.size} amplitudes, {table.rows} rows", start)
 
     _run(body)
 
@@ -537,8 +540,9 @@ def deflect(
 
             save(deflect_figure(table, shape, desc.name, near=min(length, 0.5)), plot)
         for line in summary.lines:
-            _say(quiet, f"cablebend deflect: {desc.name}, {line}")
-        _say(quiet, f"cablebend deflect: {len(cases)} case(s) in {time.perf_counter() - start:.2f} s")
+            _say(quiet, f"  {line}")
+        what = f"L = {length:g} m, F = {force:g} N, {cycles} cycle(s), {table.rows} rows"
+        _summary(quiet, "deflect", desc.name, cases, what, start, model=chosen)
 
     _run(body)
 

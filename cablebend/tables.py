@@ -318,6 +318,7 @@ def damping_table(
     amplitudes: np.ndarray,
     cycles: int = 3,
     points_per_cycle: int = POINTS_PER_CYCLE,
+    progress: Callable[[int, int], None] | None = None,
 ) -> Table:
     """Energy dissipated per cycle (last of ``cycles``) against curvature amplitude.
 
@@ -327,7 +328,9 @@ def damping_table(
 
     table = Table(DAMPING_COLUMNS)
     path = cycle_path(amplitudes, np.zeros_like(amplitudes), cycles, points_per_cycle)
-    for case in cases:
+    for number, case in enumerate(cases):
+        if progress is not None:
+            progress(number, len(cases))
         result = run_history(_hysteresis(cable, case, options), path.kappa)
         _finite(result.moment, case, "moment")
         last = loop_energy(result, path.closed[-1])

@@ -465,3 +465,48 @@ def test_output_through_symlink_and_into_a_fifo(tmp_path: Path) -> None:
     assert code == 0
     assert received and received[0].startswith("model,")
     assert not fifo.is_file()
+
+
+@pytest.mark.parametrize(
+    ("args", "start"),
+    [
+        (["ei", "cardinal", "--points", "3"], "cablebend ei: cardinal, model tc, 1 tension(s) x 1 mu: 3 curvatures"),
+        (["show", "cardinal"], "cablebend show: cardinal, model tc"),
+        (
+            ["loop", "cardinal", "--tension", "0.26", "--amplitude", "0.01", "--cycles", "1", "--model", "sts"],
+            "cablebend loop: cardinal, model sts",
+        ),
+        (
+            ["damping", "cardinal", "--amplitudes", "1e-3:1e-2:3", "--model", "sts"],
+            "cablebend damping: cardinal, model sts",
+        ),
+        (
+            [
+                "deflect",
+                "cardinal",
+                "--length",
+                "1",
+                "--force",
+                "10",
+                "--model",
+                "ei-min",
+                "--cycles",
+                "0",
+                "--steps",
+                "2",
+            ],
+            "cablebend deflect: cardinal, model ei-min",
+        ),
+    ],
+)
+def test_one_line_summary_names_conductor_model_and_time_and_no_progress_off_terminal(
+    args: list[str], start: str
+) -> None:
+    code, _, err = run(*args)
+    assert code == 0
+    last = err.strip().splitlines()[-1]
+    assert last.startswith(start)
+    assert last.endswith(" s")
+    assert "\x1b[" not in err  # no progress bar when stderr is not a terminal
+    code, _, err = run(*args, "--quiet")
+    assert err == ""
