@@ -394,10 +394,14 @@ def loop(
         import numpy as np
 
         _check_plot(plot)
-        table, energy = loop_tables(
-            desc.to_cable(), cases, options, amplitude, mean, cycles, points_per_cycle,
-            None if path_values is None else np.array(path_values),
-        )  # fmt: skip
+        bar = _Progress(quiet, f"loop {desc.name}")
+        try:
+            table, energy = loop_tables(
+                desc.to_cable(), cases, options, amplitude, mean, cycles, points_per_cycle,
+                None if path_values is None else np.array(path_values), bar,
+            )  # fmt: skip
+        finally:
+            bar.stop()
         write_table(table, output, sys.stdout)
         if energy_out is not None:
             write_table(energy, energy_out, sys.stdout)

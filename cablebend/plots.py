@@ -30,8 +30,9 @@ def check_target(path: Path) -> None:
         raise InputError(f"--plot = {str(path)!r}: the file name must end in .png or .svg")
 
 
-def cases(table: Table) -> Iterator[tuple[str, dict[str, np.ndarray]]]:
-    """Rows of each (model, tension, mu) case, in table order, with a legend label."""
+def cases(table: Table, conductor: str = "") -> Iterator[tuple[str, dict[str, np.ndarray]]]:
+    """Rows of each (model, tension, mu) case, in table order, with a legend label naming the
+    conductor, model, tension and mu."""
     keys = [tuple(table.data[k][i] for k in KEY_COLUMNS) for i in range(table.rows)]
     seen: list[tuple[Any, ...]] = []
     for key in keys:
@@ -40,7 +41,8 @@ def cases(table: Table) -> Iterator[tuple[str, dict[str, np.ndarray]]]:
     for key in seen:
         rows = [i for i, k in enumerate(keys) if k == key]
         model, tension, fraction, mu = (str(v) for v in key)
-        label = f"{model}, H = {float(tension) / 1e3:.3g} kN ({float(fraction):.0%} RTS), mu = {float(mu):g}"
+        prefix = f"{conductor} " if conductor else ""
+        label = f"{prefix}{model}, H = {float(tension) / 1e3:.3g} kN ({float(fraction):.0%} RTS), mu = {float(mu):g}"
         columns = {
             name: np.array([table.data[name][i] for i in rows]) for name in table.columns if name not in KEY_COLUMNS
         }
@@ -57,7 +59,7 @@ def ei_figure(table: Table, conductor: str) -> Figure:
     """Tangent and secant EI against curvature (log axis), EI_min / EI_max marked."""
     fig, ax = plt.subplots(figsize=(11, 5))
     bounds: set[tuple[float, float]] = set()
-    for label, col in cases(table):
+    for label, col in cases(table, conductor):
         (line,) = ax.plot(col["curvature_1_per_m"], col["ei_tangent_n_m2"], label=f"{label}: tangent")
         ax.plot(col["curvature_1_per_m"], col["ei_secant_n_m2"], "--", color=line.get_color(), label=f"{label}: secant")
         bounds.add((float(col["ei_min_n_m2"][0]), float(col["ei_max_n_m2"][0])))
@@ -78,7 +80,7 @@ def ei_figure(table: Table, conductor: str) -> Figure:
 def loop_figure(table: Table, conductor: str) -> Figure:
     """Moment–curvature loops."""
     fig, ax = plt.subplots(figsize=(7, 5))
-    for label, col in cases(table):
+    for label, col in cases(table, conductor):
         ax.plot(col["curvature_1_per_m"], col["moment_n_m"], lw=1.0, label=label)
     ax.set_xlabel("curvature κ [1/m]")
     ax.set_ylabel("bending moment M [N m]")
@@ -92,7 +94,7 @@ def loop_figure(table: Table, conductor: str) -> Figure:
 def damping_figure(table: Table, conductor: str) -> Figure:
     """Energy dissipated per cycle against curvature amplitude, log–log (zeros omitted)."""
     fig, ax = plt.subplots(figsize=(7, 5))
-    for label, col in cases(table):
+    for label, col in cases(table, conductor):
         amp, energy = col["amplitude_1_per_m"], col["energy_j_per_m"]
         keep = energy > 0.0
         ax.plot(amp[keep], energy[keep], "o-", ms=3, label=label)
@@ -112,13 +114,13 @@ def deflect_figure(table: Table, shape: Table, conductor: str, near: float) -> F
         near: Extent of the right panel from the clamp [m].
     """
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.8))
-    for label, col in cases(table):
+    for label, col in cases(table, conductor):
         left.plot(col["deflection_m"] * 1e3, col["force_n"], lw=1.0, label=label)
     left.set_xlabel("deflection at the load w(L) [mm]")
     left.set_ylabel("force F [N]")
     left.legend(fontsize=7)
     left.grid(True, alpha=0.3)
-    for label, col in cases(shape):
+    for label, col in cases(shape, conductor):
         for step in np.unique(col["step"]):
             sel = (col["step"] == step) & (col["x_m"] <= near)
             force = col["force_n"][sel][0]

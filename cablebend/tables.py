@@ -265,6 +265,7 @@ def loop_tables(
     cycles: int = 3,
     points_per_cycle: int = POINTS_PER_CYCLE,
     history: np.ndarray | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> tuple[Table, Table]:
     """Moment–curvature loops (and their energy per cycle) for every case.
 
@@ -284,7 +285,9 @@ def loop_tables(
         path = cycle_path(np.array([amplitude]), np.array([mean]), cycles, points_per_cycle)
         kappa, cycle, closed = path.kappa, path.cycle, path.closed
     steps = np.arange(kappa.shape[0])
-    for case in cases:
+    for number, case in enumerate(cases):
+        if progress is not None:
+            progress(number, len(cases))
         result = run_history(_hysteresis(cable, case, options), kappa)
         _finite(result.moment, case, "moment")
         _finite(result.tangent, case, "tangent")
