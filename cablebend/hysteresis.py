@@ -110,8 +110,9 @@ class SectionUpdate:
 
 
 def _g(u: FloatArray) -> FloatArray:
-    """Mindlin virgin shape 1 - (1 - u)^(2/3), u in [0, 1] [-]."""
-    return 1.0 - np.maximum(1.0 - u, 0.0) ** (2.0 / 3.0)
+    """Mindlin virgin shape 1 - (1 - u)^(2/3), u in [0, 1], without cancellation at small u [-]."""
+    with np.errstate(divide="ignore"):
+        return np.asarray(-np.expm1((2.0 / 3.0) * np.log1p(-np.clip(u, 0.0, 1.0))), dtype=np.float64)
 
 
 def _dg(u: FloatArray) -> FloatArray:

@@ -79,6 +79,11 @@ TC_READINGS: tuple[TcReading, ...] = ("paper", "compatible")
 #: Below this load ratio x = Q/(mu P) the compatible reading uses the series of
 #: h(x) = (1 - (1 - x)^(2/3)) / x; the truncation error is below 1e-12.
 _SERIES_X = 1e-4
+#: Curvature below which the secant M/kappa is replaced by its limit, the tangent [1/m].
+SECANT_KAPPA_MIN = 1e-200
+#: Friction coefficients below this are frictionless (mu = 0): onsets scale with mu, and a
+#: subnormal mu makes mu p underflow to 0 (tests/stability) [-].
+MU_FRICTIONLESS = 1e-12
 #: Smallest 1 - x used in (1 - x)^(-1/3): keeps the (finite, steep) tangent finite.
 _TINY = 1e-300
 
@@ -212,7 +217,7 @@ class SectionLaw:
     ) -> None:
         self.cable = cable
         self.tension = float(tension)
-        self.mu = float(mu)
+        self.mu = float(mu) if float(mu) >= MU_FRICTIONLESS else 0.0
         self.model: ModelName = model
         self.options = options or ModelOptions()
         self.ei_min = ei_min(cable)
@@ -437,7 +442,9 @@ class SectionLaw:
             x = np.where(ke > 0.0, np.clip(x, 0.0, 1.0), 0.0)
             rest = np.maximum(1.0 - x, _TINY)
             kp_over_p = np.where(p > 0.0, ke * dp / p, 0.0)
-        used = 1.0 - rest ** (2.0 / 3.0)  # 1 - (1 - Q/(mu P))^(2/3)
+        # 1 - (1 - Q/(mu P))^(2/3), without cancellation for small x (relative 1e-16 at any x).
+        with np.errstate(divide="ignore"):
+            used = -np.expm1((2.0 / 3.0) * np.log1p(-np.minimum(x, 1.0)))
         if self.options.tc_reading == "paper":
             sign = np.sign(stick)
             relief = wr.relief[comp, None]
@@ -473,8 +480,9 @@ class SectionLaw:
         lever = self.wires.lever
         moment = self.ei_min * mag + lever @ delta
         tangent = self.ei_min + lever @ slope
+        # Below SECANT_KAPPA_MIN, M / kappa is rounding (M is subnormal): use the limit, the tangent.
         with np.errstate(divide="ignore", invalid="ignore"):
-            secant = np.where(mag > 0.0, moment / np.where(mag > 0.0, mag, 1.0), tangent)
+            secant = np.where(mag > SECANT_KAPPA_MIN, moment / np.where(mag > 0.0, mag, 1.0), tangent)
         slipped = np.mean(mag[None, :] >= self.wires.onset[:, None], axis=0)
         return SectionResult(mag * sign, moment * sign, tangent, secant, slipped.astype(np.float64))
 
