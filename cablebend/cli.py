@@ -620,3 +620,34 @@ def init(
         _say(quiet, f"cablebend init: template '{name}' written{'' if output is None else f' to {output}'}")
 
     _run(body)
+
+
+@app.command()
+def bench(
+    quick: Annotated[bool, typer.Option("--quick", help="Reduced set of runs (fits in a CI test).")] = False,
+    output: Annotated[Path, typer.Option("-o", "--output", help="Directory for bench.csv and bench.png.")] = Path(
+        "bench"
+    ),
+    quiet: QuietOpt = False,
+) -> None:
+    """Accuracy against cost: vary each discretisation knob alone; CSV and a Pareto chart.
+
+    Example: cablebend bench --quick -o bench
+    """
+
+    def body() -> None:
+        start = time.perf_counter()
+        from cablebend.bench import bench_figure, run_bench
+        from cablebend.io import write_table
+        from cablebend.plots import save
+
+        if output.exists() and not output.is_dir():
+            raise InputError(f"-o = {str(output)!r}: not a directory")
+        output.mkdir(parents=True, exist_ok=True)
+        table = run_bench(quick)
+        write_table(table, output / "bench.csv", sys.stdout)
+        save(bench_figure(table), output / "bench.png")  # type: ignore[arg-type]
+        _say(quiet, f"cablebend bench: {table.rows} runs, {output / 'bench.csv'} and {output / 'bench.png'}, "
+             f"{time.perf_counter() - start:.1f} s")  # fmt: skip
+
+    _run(body)

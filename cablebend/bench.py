@@ -1,0 +1,229 @@
+"""Accuracy against cost: vary one discretisation knob at a time and measure (``cablebend bench``).
+
+Scenes (Cardinal, 26 % RTS, mu = 0.5):
+
+* ``ei-tc`` / ``ei-sts`` — the EI(kappa) table on the default range; knob ``points``; error:
+  the largest relative error of the secant EI interpolated (linear in log kappa) from the
+  table, against a 3201-point reference, at 1000 check curvatures.
+* ``loop-tc`` / ``loop-sts`` — the stabilised loop at K = 0.03 1/m; knob ``points_per_cycle``;
+  error: relative error of the energy per cycle against 12 800 points.
+* ``deflect-sts`` / ``deflect-tc`` — one cycle of the bending test at L = 1 m, F = 352 N (clamp
+  at 5 x first slip); knobs ``elements``, ``grading``, ``steps``, ``newton_rtol`` and the
+  model level (``ei-max``, ``ei-min``, ``sts`` against TC); error: the larger relative error of
+  the peak deflection and of the loop area against a fine run of the same model (for the model
+  level: against TC, the paper's model).
+
+Every run records its wall time; the Pareto front (no other run of the scene both faster and
+more accurate) is marked. No printing: :func:`run_bench` returns rows.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TypeVar
+
+import numpy as np
+
+from cablebend.beam import Beam, ConstantSection, load_path, loop_area, make_mesh
+from cablebend.conductor import load_conductor
+from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, run_history
+from cablebend.section import SectionLaw, log_grid
+from cablebend.tables import Table
+
+BENCH_COLUMNS = ("scene", "knob", "value", "wall_time_s", "error_rel", "is_default", "on_front")
+
+TENSION_RTS = 0.26
+MU = 0.5
+
+
+@dataclass(frozen=True)
+class Run:
+    """One measured run."""
+
+    scene: str
+    knob: str
+    value: float | str
+    wall_time_s: float
+    error_rel: float
+    is_default: bool
+
+
+T = TypeVar("T")
+
+
+def _timed(action: Callable[[], T]) -> tuple[T, float]:
+    start = time.perf_counter()
+    value = action()
+    return value, time.perf_counter() - start
+
+
+def _law(model: str) -> SectionLaw:
+    cable = load_conductor("cardinal").to_cable()
+    return SectionLaw(cable, TENSION_RTS * cable.rated_tensile_strength, MU, model)  # type: ignore[arg-type]
+
+
+def ei_scene(model: str, points: list[int], default: int) -> list[Run]:
+    law = _law(model)
+    check = np.geomspace(1e-5, 0.3, 1000)
+    truth = law.evaluate(check).ei_secant
+    runs = []
+    for n in points:
+
+        def action(n: int = n) -> float:
+            grid = log_grid(1e-5, 0.3, n)
+            secant = law.evaluate(grid).ei_secant
+            return float(np.interp(np.log(check), np.log(grid), secant)[0])
+
+        _, elapsed = _timed(action)
+        grid = log_grid(1e-5, 0.3, n)
+        approx = np.interp(np.log(check), np.log(grid), law.evaluate(grid).ei_secant)
+        error = float(np.max(np.abs(approx / truth - 1.0)))
+        runs.append(Run(f"ei-{model}", "points", n, elapsed, error, n == default))
+    return runs
+
+
+def loop_scene(model: str, points: list[int], default: int, reference: int) -> list[Run]:
+    hyst = HysteresisLaw(_law(model))
+    amplitude = np.array([0.03])
+
+    def energy(n: int) -> float:
+        path = cycle_path(amplitude, np.zeros(1), 2, n)
+        return float(loop_energy(run_history(hyst, path.kappa), path.closed[-1])[0])
+
+    truth = energy(reference)
+    runs = []
+    for n in points:
+        value, elapsed = _timed(lambda n=n: energy(n))  # type: ignore[misc]
+        runs.append(Run(f"loop-{model}", "points_per_cycle", n, elapsed, abs(value / truth - 1.0), n == default))
+    return runs
+
+
+def _deflect(
+    model: str, elements: int, steps: int, grading: float = 4.0, rtol: float | None = None
+) -> tuple[float, float]:
+    import cablebend.beam as beam_module
+
+    law = _law("sts" if model.startswith("ei") else model)
+    section: object
+    if model == "ei-max":
+        section = ConstantSection(law.ei_max)
+    elif model == "ei-min":
+        section = ConstantSection(law.ei_min)
+    else:
+        section = HysteresisLaw(law)
+    lam = math.sqrt(law.tension / law.ei_max)
+    force = 5.0 * law.first_slip_curvature * law.ei_max * lam / math.tanh(lam)
+    path = load_path(force, 1, steps)
+    beam = Beam(section, law.tension, make_mesh(1.0, elements, math.sqrt(law.ei_min / law.tension), None, grading))
+    saved = beam_module.RESIDUAL_RTOL
+    if rtol is not None:
+        beam_module.RESIDUAL_RTOL = rtol
+    try:
+        result = beam.run(path.force)
+    finally:
+        beam_module.RESIDUAL_RTOL = saved
+    return float(np.max(np.abs(result.deflection))), loop_area(result.force, result.deflection, path.closed[-1])
+
+
+def deflect_scene(model: str, quick: bool) -> list[Run]:
+    fine_elements, fine_steps = (80, 40) if quick else (160, 80)
+    truth = _deflect(model, fine_elements, fine_steps, rtol=1e-10)
+
+    def error(value: tuple[float, float], reference: tuple[float, float]) -> float:
+        peak = abs(value[0] / reference[0] - 1.0)
+        area = abs(value[1] / reference[1] - 1.0) if reference[1] > 0.0 else 0.0
+        return max(peak, area)
+
+    runs = []
+    knobs: list[tuple[str, list[float], float, Callable[[float], tuple[float, float]]]] = [
+        ("elements", [10, 20, 40] if quick else [10, 20, 40, 80], 40, lambda v: _deflect(model, int(v), 20)),
+        ("steps", [5, 10, 20] if quick else [5, 10, 20, 40], 20, lambda v: _deflect(model, 40, int(v))),
+        ("grading", [1.0, 4.0, 16.0], 4.0, lambda v: _deflect(model, 40, 20, grading=v)),
+        ("newton_rtol", [1e-5, 1e-7, 1e-9], 1e-7, lambda v: _deflect(model, 40, 20, rtol=v)),
+    ]
+    for knob, values, default, action in knobs:
+        for v in values:
+            value, elapsed = _timed(lambda v=v, action=action: action(v))  # type: ignore[misc]
+            runs.append(Run(f"deflect-{model}", knob, v, elapsed, error(value, truth), v == default))
+    return runs
+
+
+def model_level_scene() -> list[Run]:
+    """The model level against TC, the paper's model (default discretisation)."""
+    truth = _deflect("tc", 40, 20)
+    runs = []
+    for model in ("ei-max", "ei-min", "sts", "tc"):
+        value, elapsed = _timed(lambda m=model: _deflect(m, 40, 20))  # type: ignore[misc]
+        peak = abs(value[0] / truth[0] - 1.0)
+        area = abs(value[1] / truth[1] - 1.0)
+        runs.append(Run("deflect-model", "model", model, elapsed, max(peak, area), model == "tc"))
+    return runs
+
+
+def pareto(runs: list[Run]) -> list[bool]:
+    """True for runs that no other run of the same scene beats in both time and error."""
+    marks = []
+    for r in runs:
+        beaten = any(
+            o.scene == r.scene and o.wall_time_s <= r.wall_time_s and o.error_rel <= r.error_rel
+            and (o.wall_time_s < r.wall_time_s or o.error_rel < r.error_rel)
+            for o in runs
+        )  # fmt: skip
+        marks.append(not beaten)
+    return marks
+
+
+def run_bench(quick: bool = False) -> Table:
+    """All scenes; ``quick`` is a reduced set that fits in a CI test."""
+    runs: list[Run] = []
+    points = [25, 50, 121, 400] if quick else [25, 50, 121, 400, 1201]
+    for model in ("tc", "sts"):
+        runs += ei_scene(model, points, 121)
+    ppc = [40, 100, 400] if quick else [40, 100, 200, 400, 800, 1600]
+    for model in ("sts", "tc"):
+        runs += loop_scene(model, ppc, 400, 3200 if quick else 12800)
+    runs += deflect_scene("sts", quick)
+    if not quick:
+        runs += deflect_scene("tc", quick)
+        runs += model_level_scene()
+    table = Table(BENCH_COLUMNS)
+    for r, front in zip(runs, pareto(runs), strict=True):
+        table.extend(scene=r.scene, knob=r.knob, value=r.value, wall_time_s=r.wall_time_s, error_rel=r.error_rel,
+                     is_default=r.is_default, on_front=front)  # fmt: skip
+    return table
+
+
+def bench_figure(table: Table) -> object:
+    """Error against time (log–log), one series per scene/knob, front and defaults marked."""
+    import matplotlib.pyplot as plt
+
+    import cablebend.plots  # noqa: F401  (selects the headless Agg backend)
+
+    fig, ax = plt.subplots(figsize=(10, 6))
+    rows = range(table.rows)
+    series: dict[tuple[str, str], list[int]] = {}
+    for i in rows:
+        series.setdefault((str(table.data["scene"][i]), str(table.data["knob"][i])), []).append(i)
+    for (scene, knob), idx in series.items():
+        t = np.array([table.data["wall_time_s"][i] for i in idx], dtype=float)
+        e = np.maximum(np.array([table.data["error_rel"][i] for i in idx], dtype=float), 1e-16)
+        ax.plot(t, e, "o-", ms=4, lw=1, label=f"{scene}: {knob}")
+    for i in rows:
+        t_i = float(str(table.data["wall_time_s"][i]))
+        e_i = max(float(str(table.data["error_rel"][i])), 1e-16)
+        if table.data["on_front"][i]:
+            ax.plot(t_i, e_i, "s", ms=9, mfc="none", mec="k")
+        if table.data["is_default"][i]:
+            ax.plot(t_i, e_i, "*", ms=12, color="gold", mec="k")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("wall time [s]")
+    ax.set_ylabel("relative error against the converged run [-]")
+    ax.set_title("cablebend bench — squares: Pareto front per scene; stars: defaults")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    return fig
