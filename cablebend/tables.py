@@ -427,14 +427,29 @@ def deflect_tables(
         else:
             section = HysteresisLaw(law)
         layer = math.sqrt(law.ei_min / case.tension)
-        beam = Beam(section, case.tension, make_mesh(length, elements, layer, span_beyond))  # type: ignore[arg-type]
+        mesh = make_mesh(length, elements, layer, span_beyond)
         done = number * path.force.size
 
         def step(i: int, done: int = done) -> None:
             if progress is not None:
                 progress(done + i, total)
 
-        result = beam.run(path.force, step)
+        result = None
+        if model == "sts":
+            # No more model than the scene needs: below the first-slip curvature everywhere,
+            # StS *is* the linear EI_max law, so the constant-EI_max solution is exact.
+            linear = Beam(ConstantSection(law.ei_max), case.tension, mesh).run(path.force)
+            limit = min(float(np.min(law.wires.onset)), float(np.min(law.mirror.onset)))
+            reached = float(np.max(np.abs(linear.section_kappa)))
+            if reached < limit:
+                result = linear
+                summary.lines.append(
+                    f"sts at {case.tension:g} N: every section stays below the first-slip curvature "
+                    f"{limit:.4g} 1/m (max {reached:.4g}): solved as constant EI_max"
+                )
+        if result is None:
+            result = Beam(section, case.tension, mesh).run(path.force, step)  # type: ignore[arg-type]
+        beam = Beam(ConstantSection(law.ei_max), case.tension, mesh)  # shape interpolation only
         keys = _keys(case) | {"model": model}
         table.extend(
             **keys,

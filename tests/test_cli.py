@@ -510,3 +510,18 @@ def test_one_line_summary_names_conductor_model_and_time_and_no_progress_off_ter
     assert "\x1b[" not in err  # no progress bar when stderr is not a terminal
     code, _, err = run(*args, "--quiet")
     assert err == ""
+
+
+def test_deflect_sts_below_first_slip_runs_as_constant_ei_max() -> None:
+    """No more model than the scene needs: the shortcut is exact and stderr says it ran."""
+    code, out_sts, err = run("deflect", "cardinal", "--length", "1", "--force", "30", "--model", "sts", "--steps", "4")
+    assert code == 0
+    assert "solved as constant EI_max" in err
+    code, out_max, _ = run(
+        "deflect", "cardinal", "--length", "1", "--force", "30", "--model", "ei-max", "--steps", "4", "-q"
+    )
+    a = [float(r["deflection_m"]) for r in rows(out_sts)]
+    b = [float(r["deflection_m"]) for r in rows(out_max)]
+    assert a == b
+    code, _, err = run("deflect", "cardinal", "--length", "1", "--force", "300", "--model", "sts", "--steps", "4")
+    assert "solved as constant EI_max" not in err
