@@ -27,11 +27,11 @@ from typing import TypeVar
 
 import numpy as np
 
-from cablebend.beam import Beam, ConstantSection, load_path, loop_area, make_mesh
+from cablebend.beam import Beam, load_path, loop_area, make_mesh
 from cablebend.conductor import load_conductor
 from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, run_history
 from cablebend.section import SectionLaw, log_grid
-from cablebend.tables import Table
+from cablebend.tables import Table, beam_section
 
 BENCH_COLUMNS = ("scene", "knob", "value", "wall_time_s", "error_rel", "is_default", "on_front")
 
@@ -107,13 +107,7 @@ def _deflect(
     import cablebend.beam as beam_module
 
     law = _law("sts" if model.startswith("ei") else model)
-    section: object
-    if model == "ei-max":
-        section = ConstantSection(law.ei_max)
-    elif model == "ei-min":
-        section = ConstantSection(law.ei_min)
-    else:
-        section = HysteresisLaw(law)
+    section = beam_section(law, model)
     lam = math.sqrt(law.tension / law.ei_max)
     force = 5.0 * law.first_slip_curvature * law.ei_max * lam / math.tanh(lam)
     path = load_path(force, 1, steps)

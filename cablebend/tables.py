@@ -20,6 +20,7 @@ from cablebend.geometry import Cable
 from cablebend.section import ModelOptions, SectionLaw, log_grid
 
 if TYPE_CHECKING:
+    from cablebend.beam import SectionModel
     from cablebend.hysteresis import HysteresisLaw
 
 KEY_COLUMNS = ("model", "tension_n", "tension_rts", "mu")
@@ -389,6 +390,19 @@ ELEMENTS = 40
 STEPS = 20
 
 
+def beam_section(law: SectionLaw, model: str) -> SectionModel:
+    """The beam's section model for a ``--model`` of ``deflect``: constant EI_max / EI_min, or
+    the path-dependent law of ``law`` (StS or TC)."""
+    from cablebend.beam import ConstantSection
+    from cablebend.hysteresis import HysteresisLaw
+
+    if model == "ei-max":
+        return ConstantSection(law.ei_max)
+    if model == "ei-min":
+        return ConstantSection(law.ei_min)
+    return HysteresisLaw(law)
+
+
 @dataclass
 class DeflectSummary:
     """Per-case figures for people: peak deflection, loop areas, iterations."""
@@ -411,7 +425,6 @@ def deflect_tables(
 ) -> tuple[Table, Table, DeflectSummary]:
     """Load–deflection history and deflected shapes at the load peaks, for every case."""
     from cablebend.beam import Beam, ConstantSection, load_path, loop_area, make_mesh
-    from cablebend.hysteresis import HysteresisLaw
 
     table = Table(DEFLECT_COLUMNS)
     shape = Table(SHAPE_COLUMNS)
@@ -420,12 +433,7 @@ def deflect_tables(
     total = len(cases) * path.force.size
     for number, case in enumerate(cases):
         law = SectionLaw(cable, case.tension, case.mu, "sts" if model.startswith("ei") else case.model, options)
-        if model == "ei-max":
-            section: object = ConstantSection(law.ei_max)
-        elif model == "ei-min":
-            section = ConstantSection(law.ei_min)
-        else:
-            section = HysteresisLaw(law)
+        section = beam_section(law, model)
         layer = math.sqrt(law.ei_min / case.tension)
         mesh = make_mesh(length, elements, layer, span_beyond)
         done = number * path.force.size
@@ -448,7 +456,7 @@ def deflect_tables(
                     f"{limit:.4g} 1/m (max {reached:.4g}): solved as constant EI_max"
                 )
         if result is None:
-            result = Beam(section, case.tension, mesh).run(path.force, step)  # type: ignore[arg-type]
+            result = Beam(section, case.tension, mesh).run(path.force, step)
         beam = Beam(ConstantSection(law.ei_max), case.tension, mesh)  # shape interpolation only
         keys = _keys(case) | {"model": model}
         table.extend(

@@ -13,10 +13,10 @@ from __future__ import annotations
 import math
 import time
 
-from cablebend.beam import Beam, ConstantSection, load_path, loop_area, make_mesh
+from cablebend.beam import Beam, load_path, loop_area, make_mesh
 from cablebend.conductor import load_conductor
-from cablebend.hysteresis import HysteresisLaw
 from cablebend.section import ModelOptions, SectionLaw
+from cablebend.tables import beam_section
 
 MODELS = [
     ("StS local", "sts", ModelOptions()),
@@ -40,16 +40,10 @@ def main() -> None:
             path = load_path(force, 2, 20)
             for label, model, options in MODELS:
                 law = SectionLaw(cable, tension, 0.5, "sts" if model.startswith("ei") else model, options)  # type: ignore[arg-type]
-                section: object
-                if model == "ei-max":
-                    section = ConstantSection(law.ei_max)
-                elif model == "ei-min":
-                    section = ConstantSection(law.ei_min)
-                else:
-                    section = HysteresisLaw(law)
+                section = beam_section(law, model)
                 mesh = make_mesh(length, 40, math.sqrt(law.ei_min / tension))
                 start = time.perf_counter()
-                result = Beam(section, tension, mesh).run(path.force)  # type: ignore[arg-type]
+                result = Beam(section, tension, mesh).run(path.force)
                 elapsed = time.perf_counter() - start
                 a, b = path.closed[-1]
                 w = result.deflection[a - 1 : b]
