@@ -1,6 +1,6 @@
 """Benchmark: one full load cycle of the bending test (Cardinal, 26 % RTS, L = 1 m, free end).
 
-Default mesh (40 elements) and steps (20 per quarter cycle), cycle 1 (0 -> +F -> -F -> +F),
+Default mesh (tables.ELEMENTS) and steps per quarter cycle (tables.STEPS), cycle 1 (0 -> +F -> -F -> +F),
 F putting the clamp at 5 x the first-slip curvature. Prints the wall time of each model and
 the share of it spent in the section law (HysteresisLaw.update), measured in the same run.
 Not a test; target for TC: under 2 s on this 2-core machine.
@@ -17,6 +17,7 @@ from cablebend.beam import Beam, load_path, make_mesh
 from cablebend.conductor import load_conductor
 from cablebend.hysteresis import HysteresisLaw
 from cablebend.section import SectionLaw
+from cablebend.tables import ELEMENTS, STEPS
 
 
 class Timed(HysteresisLaw):
@@ -43,8 +44,8 @@ def main() -> None:
         force = 5.0 * law.first_slip_curvature * law.ei_max * lam / math.tanh(lam)
         section = Timed(law)
         Timed.spent, Timed.calls = 0.0, 0
-        beam = Beam(section, tension, make_mesh(1.0, 40, math.sqrt(law.ei_min / tension)))
-        path = load_path(force, 1, 20)
+        beam = Beam(section, tension, make_mesh(1.0, ELEMENTS, math.sqrt(law.ei_min / tension)))
+        path = load_path(force, 1, STEPS)
         start = time.perf_counter()
         result = beam.run(path.force)
         wall = time.perf_counter() - start

@@ -31,7 +31,7 @@ from cablebend.beam import Beam, load_path, loop_area, make_mesh
 from cablebend.conductor import load_conductor
 from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, run_history
 from cablebend.section import SectionLaw, log_grid
-from cablebend.tables import Table, beam_section
+from cablebend.tables import ELEMENTS, POINTS_PER_CYCLE, STEPS, Table, beam_section
 
 BENCH_COLUMNS = ("scene", "knob", "value", "wall_time_s", "error_rel", "is_default", "on_front")
 
@@ -133,10 +133,10 @@ def deflect_scene(model: str, quick: bool) -> list[Run]:
 
     runs = []
     knobs: list[tuple[str, list[float], float, Callable[[float], tuple[float, float]]]] = [
-        ("elements", [10, 20, 40] if quick else [10, 20, 40, 80], 40, lambda v: _deflect(model, int(v), 20)),
-        ("steps", [5, 10, 20] if quick else [5, 10, 20, 40], 20, lambda v: _deflect(model, 40, int(v))),
-        ("grading", [1.0, 4.0, 16.0], 4.0, lambda v: _deflect(model, 40, 20, grading=v)),
-        ("newton_rtol", [1e-5, 1e-7, 1e-9], 1e-7, lambda v: _deflect(model, 40, 20, rtol=v)),
+        ("elements", [10, 20, 40] if quick else [10, 20, 40, 80], ELEMENTS, lambda v: _deflect(model, int(v), STEPS)),
+        ("steps", [5, 10, 20] if quick else [5, 10, 20, 40], STEPS, lambda v: _deflect(model, ELEMENTS, int(v))),
+        ("grading", [1.0, 4.0, 16.0], 4.0, lambda v: _deflect(model, ELEMENTS, STEPS, grading=v)),
+        ("newton_rtol", [1e-5, 1e-7, 1e-9], 1e-7, lambda v: _deflect(model, ELEMENTS, STEPS, rtol=v)),
     ]
     for knob, values, default, action in knobs:
         for v in values:
@@ -147,10 +147,10 @@ def deflect_scene(model: str, quick: bool) -> list[Run]:
 
 def model_level_scene() -> list[Run]:
     """The model level against TC, the paper's model (default discretisation)."""
-    truth = _deflect("tc", 40, 20)
+    truth = _deflect("tc", ELEMENTS, STEPS)
     runs = []
     for model in ("ei-max", "ei-min", "sts", "tc"):
-        value, elapsed = _timed(lambda m=model: _deflect(m, 40, 20))  # type: ignore[misc]
+        value, elapsed = _timed(lambda m=model: _deflect(m, ELEMENTS, STEPS))  # type: ignore[misc]
         peak = abs(value[0] / truth[0] - 1.0)
         area = abs(value[1] / truth[1] - 1.0)
         runs.append(Run("deflect-model", "model", model, elapsed, max(peak, area), model == "tc"))
@@ -176,9 +176,9 @@ def run_bench(quick: bool = False) -> Table:
     points = [25, 50, 121, 400] if quick else [25, 50, 121, 400, 1201]
     for model in ("tc", "sts"):
         runs += ei_scene(model, points, 121)
-    ppc = [40, 100, 400] if quick else [40, 100, 200, 400, 800, 1600]
+    ppc = [40, 100, 200] if quick else [40, 100, 200, 400, 800, 1600]
     for model in ("sts", "tc"):
-        runs += loop_scene(model, ppc, 400, 3200 if quick else 12800)
+        runs += loop_scene(model, ppc, POINTS_PER_CYCLE, 3200 if quick else 12800)
     runs += deflect_scene("sts", quick)
     if not quick:
         runs += deflect_scene("tc", quick)

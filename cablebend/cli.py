@@ -339,7 +339,7 @@ def loop(
     cycles: Annotated[int, typer.Option("--cycles", help="Number of cycles.")] = 3,
     points_per_cycle: Annotated[
         int, typer.Option("--points-per-cycle", help="Curvature steps per cycle (multiple of 4).")
-    ] = 400,
+    ] = 200,
     history: Annotated[
         Path | None,
         typer.Option("--history", help="Curvature history file, one value [1/m] per line (instead of cycles)."),
@@ -426,7 +426,7 @@ def damping(
     cycles: Annotated[int, typer.Option("--cycles", help="Cycles per amplitude; the last one is reported.")] = 3,
     points_per_cycle: Annotated[
         int, typer.Option("--points-per-cycle", help="Curvature steps per cycle (multiple of 4).")
-    ] = 400,
+    ] = 200,
     mu: MuOpt = None,
     model: ModelOpt = "tc",
     slip_criterion: CriterionOpt = "local",
@@ -493,8 +493,8 @@ def deflect(
     mindlin: MindlinOpt = "one-body",
     bearing_yield: YieldOpt = True,
     phase_deg: PhaseOpt = None,
-    elements: Annotated[int, typer.Option("--elements", help="Beam elements (graded towards the clamp).")] = 40,
-    steps: Annotated[int, typer.Option("--steps", help="Load increments per quarter cycle.")] = 20,
+    elements: Annotated[int, typer.Option("--elements", help="Beam elements (graded towards the clamp).")] = 20,
+    steps: Annotated[int, typer.Option("--steps", help="Load increments per quarter cycle.")] = 10,
     output: OutputOpt = None,
     shape_out: Annotated[
         Path | None, typer.Option("--shape-out", help="Write the deflected shapes at the load peaks (CSV) here.")

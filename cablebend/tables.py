@@ -215,9 +215,10 @@ DAMPING_COLUMNS = (
     "energy_change_last_cycle",
 )
 
-#: Default steps per full cycle of ``loop`` and ``damping``: the loop energy is then within
-#: 3e-4 of its converged value for every model and amplitude (docs/hysteresis.md).
-POINTS_PER_CYCLE = 400
+#: Default steps per full cycle of ``loop`` and ``damping``: the cheapest setting of the bench
+#: (docs/bench.md) that keeps the loop energy within the hysteresis issue's 0.1 % for every
+#: model and amplitude (worst measured 3.5e-4; docs/hysteresis.md §4).
+POINTS_PER_CYCLE = 200
 
 
 def check_cycle_options(cycles: int, points_per_cycle: int, minimum_cycles: int = 1) -> None:
@@ -384,10 +385,11 @@ DEFLECT_COLUMNS = (
 )
 SHAPE_COLUMNS = (*KEY_COLUMNS, "step", "force_n", "x_m", "deflection_m", "curvature_1_per_m", "moment_n_m")
 DEFLECT_MODELS = ("tc", "sts", "ei-max", "ei-min")
-#: Defaults of ``deflect`` (docs/beam.md: w(L) within 2e-8 and M(0) within 8e-4 of the
-#: closed form at 40 elements).
-ELEMENTS = 40
-STEPS = 20
+#: Defaults of ``deflect``: the cheapest on the bench's front within 0.5 % of converged
+#: (docs/bench.md: 20 elements, 10 steps: peak deflection 1e-5, loop area 2.7e-3, clamp
+#: moment 1.3e-4; constant EI: w(L) 3.5e-7 and M(0) 3.1e-3 from the closed form).
+ELEMENTS = 20
+STEPS = 10
 
 
 def beam_section(law: SectionLaw, model: str) -> SectionModel:

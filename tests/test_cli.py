@@ -257,7 +257,7 @@ def test_loop_csv_and_energy_file(tmp_path: Path) -> None:
     assert code == 0, err
     table = rows(out)
     assert list(table[0]) == list(LOOP_COLUMNS)
-    assert len(table) == 1 + 100 + 3 * 400
+    assert len(table) == 1 + 50 + 3 * 200
     assert [r["cycle"] for r in table[:2]] == ["0", "1"]
     e = rows(energy.read_text(encoding="utf-8"))
     assert list(e[0]) == list(ENERGY_COLUMNS)
@@ -269,9 +269,8 @@ def test_loop_csv_and_energy_file(tmp_path: Path) -> None:
 
 
 def test_loop_first_loading_rows_equal_ei() -> None:
-    code, out, _ = run(
-        "loop", "petunia", "--tension", "0.18", "--amplitude", "0.05", "--cycles", "1", "--model", "sts", "-q"
-    )
+    code, out, _ = run("loop", "petunia", "--tension", "0.18", "--amplitude", "0.05", "--cycles", "1",
+                       "--model", "sts", "--points-per-cycle", "400", "-q")  # fmt: skip
     assert code == 0
     first = [r for r in rows(out) if r["cycle"] in ("0", "1")][:101]
     kappa = np.array([float(r["curvature_1_per_m"]) for r in first])
