@@ -9,9 +9,9 @@ Scenes (Cardinal, 26 % RTS, mu = 0.5):
   error: relative error of the energy per cycle against 12 800 points.
 * ``deflect-sts`` / ``deflect-tc`` — one cycle of the bending test at L = 1 m, F = 352 N (clamp
   at 5 x first slip); knobs ``elements``, ``grading``, ``steps``, ``newton_rtol`` and the
-  model level (``ei-max``, ``ei-min``, ``sts`` against TC); error: the larger relative error of
-  the peak deflection and of the loop area against a fine run of the same model (for the model
-  level: against TC, the paper's model).
+  model level (``ei-max``, ``ei-min``, ``sts`` against TC); error: the largest relative error of
+  the peak deflection, the loop area and the peak clamp moment against a fine run of the same
+  model (for the model level: against TC, the paper's model).
 
 Every run records its wall time; the Pareto front (no other run of the scene both faster and
 more accurate) is marked. No printing: :func:`run_bench` returns rows.
@@ -103,7 +103,7 @@ def loop_scene(model: str, points: list[int], default: int, reference: int) -> l
 
 def _deflect(
     model: str, elements: int, steps: int, grading: float = 4.0, rtol: float | None = None
-) -> tuple[float, float]:
+) -> tuple[float, float, float]:
     import cablebend.beam as beam_module
 
     law = _law("sts" if model.startswith("ei") else model)
@@ -119,20 +119,22 @@ def _deflect(
         result = beam.run(path.force)
     finally:
         beam_module.RESIDUAL_RTOL = saved
-    return float(np.max(np.abs(result.deflection))), loop_area(result.force, result.deflection, path.closed[-1])
+    peak = float(np.max(np.abs(result.deflection)))
+    return peak, loop_area(result.force, result.deflection, path.closed[-1]), float(np.max(np.abs(result.clamp_moment)))
 
 
 def deflect_scene(model: str, quick: bool) -> list[Run]:
     fine_elements, fine_steps = (80, 40) if quick else (160, 80)
     truth = _deflect(model, fine_elements, fine_steps, rtol=1e-10)
 
-    def error(value: tuple[float, float], reference: tuple[float, float]) -> float:
+    def error(value: tuple[float, float, float], reference: tuple[float, float, float]) -> float:
         peak = abs(value[0] / reference[0] - 1.0)
         area = abs(value[1] / reference[1] - 1.0) if reference[1] > 0.0 else 0.0
-        return max(peak, area)
+        moment = abs(value[2] / reference[2] - 1.0)
+        return max(peak, area, moment)
 
     runs = []
-    knobs: list[tuple[str, list[float], float, Callable[[float], tuple[float, float]]]] = [
+    knobs: list[tuple[str, list[float], float, Callable[[float], tuple[float, float, float]]]] = [
         ("elements", [10, 20, 40] if quick else [10, 20, 40, 80], ELEMENTS, lambda v: _deflect(model, int(v), STEPS)),
         ("steps", [5, 10, 20] if quick else [5, 10, 20, 40], STEPS, lambda v: _deflect(model, ELEMENTS, int(v))),
         ("grading", [1.0, 4.0, 16.0], 4.0, lambda v: _deflect(model, ELEMENTS, STEPS, grading=v)),
