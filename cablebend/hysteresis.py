@@ -667,3 +667,19 @@ def loop_energy(history: History, rows: tuple[int, int]) -> FloatArray:
     # Below ENERGY_ROUNDING of the summed |terms| the energy is reported as 0 (never < 0).
     floor = ENERGY_ROUNDING * np.sum(np.abs(terms), axis=0)
     return np.asarray(np.where(np.abs(energy) <= floor, 0.0, energy), dtype=np.float64)
+
+
+def masing_departure(law: HysteresisLaw, amplitude: float, points_per_cycle: int = 1600) -> float:
+    """Largest departure from Masing's rule on the first unloading from +K, over the peak [-].
+
+    Masing: M = M_r - 2 M_virgin((K - kappa) / 2) on the branch from the reversal point
+    (K, M_r) (notes/physics.md §8). Exact for elements with equal, fixed slip limits.
+    """
+    path = cycle_path(np.array([amplitude]), np.zeros(1), 1, points_per_cycle)
+    result = run_history(law, path.kappa)
+    a, b = path.closed[0]
+    half = a + (b - a) // 2
+    kappa = result.kappa[a : half + 1, 0]
+    moment = result.moment[a : half + 1, 0]
+    virgin = law.law.evaluate((amplitude - kappa) / 2.0).moment
+    return float(np.max(np.abs(moment - (moment[0] - 2.0 * virgin))) / abs(moment[0]))

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from support import shipped_cable
 
 from cablebend.errors import InputError
-from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, run_history
+from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, masing_departure, run_history
 from cablebend.section import ModelOptions, SectionLaw
 from cablebend.tables import POINTS_PER_CYCLE
 
@@ -127,17 +127,6 @@ def test_tc_small_amplitude_energy_grows_as_amplitude_cubed() -> None:
     assert exponent == pytest.approx(3.0, abs=MINDLIN_EXPONENT_ATOL)
     sts_path, sts = cycles(hysteresis(model="sts"), amplitudes, count=2)
     assert np.all(loop_energy(sts, sts_path.closed[-1]) == 0.0)
-
-
-def masing_departure(law: HysteresisLaw, amplitude: float) -> float:
-    path = cycle_path(np.array([amplitude]), np.zeros(1), 1, 1600)
-    result = run_history(law, path.kappa)
-    a, b = path.closed[0]
-    half = a + (b - a) // 2
-    kappa = result.kappa[a : half + 1, 0]
-    moment = result.moment[a : half + 1, 0]
-    virgin = law.law.evaluate((amplitude - kappa) / 2.0).moment
-    return float(np.max(np.abs(moment - (moment[0] - 2.0 * virgin))) / abs(moment[0]))
 
 
 def test_masing_rule_measured_departures() -> None:

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from cablebend.conductor import load_conductor
-from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, run_history
+from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, masing_departure, run_history
 from cablebend.section import ModelOptions, SectionLaw
 
 MODELS = [
@@ -58,17 +58,7 @@ def main() -> None:
     print("## Masing: max |M_branch - (M_r - 2 M_virgin((K - kappa)/2))| / M_peak on the first unloading")
     for label, model, options in MODELS:
         law = law_for(model, options)
-        out = []
-        for amp in AMPLITUDES:
-            path = cycle_path(np.array([amp]), np.zeros(1), 1, 1600)
-            history = run_history(law, path.kappa)
-            a, b = path.closed[0]
-            half = a + (b - a) // 2
-            k = history.kappa[a : half + 1, 0]
-            m = history.moment[a : half + 1, 0]
-            virgin = law.law.evaluate((amp - k) / 2.0).moment
-            masing = m[0] - 2.0 * virgin
-            out.append(np.max(np.abs(m - masing)) / np.abs(m[0]))
+        out = [masing_departure(law, float(amp)) for amp in AMPLITUDES]
         print(f"{label}: " + ", ".join(f"K={a:g}: {v:.2e}" for a, v in zip(AMPLITUDES, out, strict=True)))
     print()
     print("## Small amplitude: fitted exponent of E ~ K^n over 1e-5 ... 1e-4 (TC; StS has E = 0 there)")
