@@ -72,13 +72,28 @@ def main() -> None:
     slow = best_of(1, lambda: reference_sts_update(law, state, target))
     print(f"StS vectorised      : {fast / SECTIONS * 1e6:8.3f} us per section-update ({fast * 1e3:.1f} ms)")
     print(f"StS Python per wire : {slow / SECTIONS * 1e6:8.3f} us per section-update  -> speed-up {slow / fast:.0f}x")
+    # No more model than a section needs: sections in full stick use the closed form.
+    from dataclasses import replace
+
+    import numpy as np_
+
+    law_s = prepared("sts", 1)[0]
+    small = np_.linspace(-0.5, 0.5, SECTIONS) * law_s.stick_limit
+    fresh = law_s.initial_state(SECTIONS)
+    forced = replace(fresh, full_stick=np_.zeros(SECTIONS, dtype=bool))
+    closed = best_of(5, lambda: law_s.update(fresh, small))
+    wired = best_of(5, lambda: law_s.update(forced, small))
+    same = np_.max(np_.abs(law_s.update(fresh, small).moment - law_s.update(forced, small).moment))
+    print(f"StS full stick, closed form : {closed / SECTIONS * 1e6:8.3f} us per section-update")
+    print(f"StS full stick, wire by wire: {wired / SECTIONS * 1e6:8.3f} us per section-update  -> saves "
+          f"{100 * (1 - closed / wired):.0f} %, max |dM| {same:.1e} N m")  # fmt: skip
     law, state, target = prepared("tc", SECTIONS)
     fast = best_of(3, lambda: law.update(state, target))
     law_r, state_r, target_r = prepared("tc", TC_REFERENCE_SECTIONS)
 
     def per_section() -> None:
         for i in range(TC_REFERENCE_SECTIONS):
-            single = SectionState(**{k: v[i : i + 1] for k, v in state_r.__dict__.items()})
+            single = SectionState(**{k: None if v is None else v[i : i + 1] for k, v in state_r.__dict__.items()})
             law_r.update(single, target_r[i : i + 1])
 
     slow = best_of(1, per_section) / TC_REFERENCE_SECTIONS

@@ -160,6 +160,7 @@ class BeamResult:
         section_kappa / section_moment: (steps, sections) [1/m], [N m].
         nodal_w: (steps, nodes) deflections [m]; nodal_slope: (steps, nodes) w' [-]; x_nodes [m].
         iterations: Newton iterations of each reported step (summed over bisections).
+        full_stick_sections: Sections that never left full stick (StS closed form), or -1.
     """
 
     force: FloatArray
@@ -174,6 +175,7 @@ class BeamResult:
     nodal_slope: FloatArray
     x_nodes: FloatArray
     iterations: np.ndarray
+    full_stick_sections: int = -1
 
 
 class Beam:
@@ -404,6 +406,7 @@ class Beam:
             nodal_slope=t_out,
             x_nodes=self.mesh.x,
             iterations=iterations,
+            full_stick_sections=-1 if getattr(state, "full_stick", None) is None else int(np.sum(state.full_stick)),
         )
 
 

@@ -405,6 +405,8 @@ def loop(
         write_table(table, output, sys.stdout)
         if energy_out is not None:
             write_table(energy, energy_out, sys.stdout)
+        for note in table.notes:
+            _say(quiet, f"  {note}")
         if plot is not None:
             from cablebend.plots import loop_figure, save
 
@@ -462,6 +464,8 @@ def damping(
             table = damping_table(desc.to_cable(), cases, options, values, cycles, points_per_cycle, bar)
         finally:
             bar.stop()
+        for note in table.notes:
+            _say(quiet, f"  {note}")
         write_table(table, output, sys.stdout)
         if plot is not None:
             from cablebend.plots import damping_figure, save

@@ -33,6 +33,7 @@ Readings and their justification: docs/hysteresis.md; notes/physics.md §8.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
@@ -76,6 +77,8 @@ class SectionState:
         direction: Sense of the last curvature change, 0 before any (n,).
         stack_y: Reversal points y_r (n, C, depth) [-]; stack_h: their h_r [-].
         depth: Number of reversal points in use (n, C).
+        full_stick: StS sections that have never left full stick (n,) bool; they are
+            evaluated by the closed-form linear law M = EI_max kappa. None: all True.
     """
 
     kappa: FloatArray
@@ -92,6 +95,7 @@ class SectionState:
     stack_y: FloatArray
     stack_h: FloatArray
     depth: IntArray
+    full_stick: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -150,6 +154,10 @@ class HysteresisLaw:
         #: StS limits: Delta T <= up, Delta T >= -down [N].
         self.up = np.where(positive, up_first, up_mirror)
         self.down = np.where(positive, up_mirror, up_first)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            reach = np.where(stick_abs > 0.0, np.minimum(self.up, self.down) / stick_abs, np.inf)
+        #: |kappa| below which a section that never slipped is still in full stick [1/m].
+        self.stick_limit = float(np.min(reach[self.plain])) if self.plain.any() else math.inf
         self.mu = law.mu
         idx = np.flatnonzero(compliant)
         self.idx = idx
@@ -372,6 +380,8 @@ class HysteresisLaw:
         moving = sense != 0
         direction = np.where(moving, sense, state.direction)
 
+        if self.idx.size == 0:
+            return self._update_sts(state, k1, dk, direction)
         # StS wires: elastic-perfectly-plastic return map (exact for any step).
         trial = state.delta + self.stick[None, :] * dk[:, None]
         delta = np.clip(trial, -self.down[None, :], self.up[None, :])
@@ -388,6 +398,40 @@ class HysteresisLaw:
         moment = self.ei_min * k1 + delta @ self.lever
         tangent = self.ei_min + slope @ self.lever
         final = replace(new, kappa=k1, delta=delta, direction=direction)
+        return SectionUpdate(moment, tangent, final)
+
+    def _update_sts(self, state: SectionState, k1: FloatArray, dk: FloatArray, direction: IntArray) -> SectionUpdate:
+        """StS update. No more model than a section needs: a section that has never left full
+        stick and stays below the first-slip curvature follows the closed-form linear law
+        M = EI_max kappa (every wire at Delta T = S kappa); only the others run the wire-by-wire
+        elastic–perfectly-plastic return map (benchmarks/bench_hysteresis.py: what it saves).
+        When fewer than half the sections are linear, all run the return map on full arrays
+        (it gives the linear ones the same numbers to 1e-15; gathering rows would cost more)."""
+        n = k1.size
+        previous = np.ones(n, dtype=bool) if state.full_stick is None else state.full_stick
+        linear = previous & (np.abs(k1) < self.stick_limit)
+        if np.count_nonzero(linear) * 2 < n:  # mostly slipping: full arrays beat gathering rows
+            trial = np.where(previous[:, None], self.stick[None, :] * state.kappa[:, None], state.delta)
+            trial = trial + self.stick[None, :] * dk[:, None]
+            delta = np.clip(trial, -self.down[None, :], self.up[None, :])
+            inside = (trial < self.up[None, :]) & (trial > -self.down[None, :])
+            moment = self.ei_min * k1 + delta @ self.lever
+            tangent = self.ei_min + np.where(inside, self.stick[None, :], 0.0) @ self.lever
+            return SectionUpdate(moment, tangent, replace(state, kappa=k1, delta=delta, direction=direction,
+                                                          full_stick=linear))  # fmt: skip
+        delta = self.stick[None, :] * k1[:, None]
+        moment = self.law.ei_max * k1
+        tangent = np.full(n, self.law.ei_max)
+        rows = np.flatnonzero(~linear)
+        if rows.size:
+            start = np.where(previous[rows, None], self.stick[None, :] * state.kappa[rows, None], state.delta[rows])
+            trial = start + self.stick[None, :] * dk[rows, None]
+            clipped = np.clip(trial, -self.down[None, :], self.up[None, :])
+            inside = (trial < self.up[None, :]) & (trial > -self.down[None, :])
+            delta[rows] = clipped
+            moment[rows] = self.ei_min * k1[rows] + clipped @ self.lever
+            tangent[rows] = self.ei_min + np.where(inside, self.stick[None, :], 0.0) @ self.lever
+        final = replace(state, kappa=k1, delta=delta, direction=direction, full_stick=linear)
         return SectionUpdate(moment, tangent, final)
 
     def _update_contacts(
@@ -630,11 +674,13 @@ class History:
 
     Attributes:
         kappa: (steps + 1, n) [1/m]; moment: (steps + 1, n) [N m]; tangent: [N m^2].
+        state: The final committed state.
     """
 
     kappa: FloatArray
     moment: FloatArray
     tangent: FloatArray
+    state: SectionState | None = None
 
 
 def run_history(law: HysteresisLaw, kappa: FloatArray) -> History:
@@ -649,7 +695,7 @@ def run_history(law: HysteresisLaw, kappa: FloatArray) -> History:
     for i in range(1, steps):
         result = law.update(state, kappa[i])
         moment[i], tangent[i], state = result.moment, result.tangent, result.state
-    return History(kappa, moment, tangent)
+    return History(kappa, moment, tangent, state)
 
 
 def loop_energy(history: History, rows: tuple[int, int]) -> FloatArray:

@@ -293,6 +293,12 @@ def loop_tables(
         result = run_history(_hysteresis(cable, case, options), kappa)
         _finite(result.moment, case, "moment")
         _finite(result.tangent, case, "tangent")
+        stick = getattr(result.state, "full_stick", None)
+        if case.model == "sts" and stick is not None and bool(stick.all()):
+            table.notes.append(
+                f"sts at {case.tension:g} N, mu = {case.mu:g}: the section never left full stick and ran the "
+                "closed-form EI_max law"
+            )
         table.extend(
             **_keys(case),
             cycle=cycle,
@@ -338,6 +344,12 @@ def damping_table(
             progress(number, len(cases))
         result = run_history(_hysteresis(cable, case, options), path.kappa)
         _finite(result.moment, case, "moment")
+        stick = getattr(result.state, "full_stick", None)
+        if case.model == "sts" and stick is not None:
+            table.notes.append(
+                f"sts at {case.tension:g} N, mu = {case.mu:g}: {int(np.sum(stick))} of {stick.size} amplitudes stayed "
+                "below first slip and ran the closed-form EI_max law; the rest wire by wire"
+            )
         last = loop_energy(result, path.closed[-1])
         before = loop_energy(result, path.closed[-2])
         _check_energy(last, amplitudes, case)
@@ -488,6 +500,11 @@ def deflect_tables(
                 f"{model} at {case.tension_rts:.4g} RTS, mu = {case.mu:g}: negative load-deflection loop area "
                 f"({min(areas):.4g} J); the TC paper reading generates energy here (docs/hysteresis.md, "
                 "'Negative dissipation'); use --model sts, a lower --mu or a higher --tension"
+            )
+        if model == "sts" and result.full_stick_sections >= 0:
+            summary.lines.append(
+                f"sts at {case.tension:g} N: {result.full_stick_sections} of {result.section_kappa.shape[1]} "
+                "sections never left full stick and ran the closed-form EI_max law; the rest wire by wire"
             )
         peak = float(np.max(np.abs(result.deflection)))
         area_text = f", loop area {areas[-1]:.6g} J" if areas else ""

@@ -276,3 +276,27 @@ def test_tc_paper_reading_negative_dissipation_comes_from_inverted_wires() -> No
     assert work.sum() < 0.0
     assert work[inverted].sum() < work.sum()
     assert np.all(work[~inverted] >= -1e-12)
+
+
+@pytest.mark.parametrize("criterion", ["local", "cumulative"])
+def test_full_stick_closed_form_changes_no_answer(criterion: str) -> None:
+    """No more model than a section needs: StS sections that never left full stick use
+    M = EI_max kappa; against the wire-by-wire return map on the same random histories the
+    moments agree to 1e-12 of the peak (measured 4e-16)."""
+    from dataclasses import replace
+
+    law = hysteresis(model="sts", options=ModelOptions(slip_criterion=criterion))
+    rng = np.random.default_rng(7)
+    n = 200
+    shortcut = law.initial_state(n)
+    wired = replace(law.initial_state(n), full_stick=np.zeros(n, dtype=bool))
+    used = 0
+    for step in range(40):
+        kappa = rng.normal(0.0, 0.004, n) * (1.0 + step / 10.0)
+        a, b = law.update(shortcut, kappa), law.update(wired, kappa)
+        shortcut, wired = a.state, b.state
+        assert np.allclose(a.moment, b.moment, rtol=0.0, atol=1e-12 * np.abs(b.moment).max())
+        assert np.allclose(a.tangent, b.tangent, rtol=0.0, atol=1e-12 * law.law.ei_max)
+        assert np.allclose(a.state.delta, b.state.delta, rtol=0.0, atol=1e-9)
+        used += int(np.sum(a.state.full_stick))
+    assert used > 0
