@@ -378,6 +378,11 @@ class SectionLaw:
         """Smallest gross-slip onset curvature of any wire [1/m]."""
         return float(np.min(self.wires.onset))
 
+    @property
+    def first_slip_either_sense(self) -> float:
+        """Smallest onset curvature for bending in either sense (+kappa or -kappa) [1/m]."""
+        return min(self.first_slip_curvature, float(np.min(self.mirror.onset)))
+
     def layer_first_slip(self) -> list[float]:
         """First gross-slip onset curvature of each helical layer 1 ... N [1/m]."""
         wires = self.wires

@@ -456,12 +456,15 @@ def deflect_tables(
             if progress is not None:
                 progress(done + i, total)
 
+        # The mesh, not the section, sets the shape interpolation: one constant-EI_max beam
+        # serves the StS shortcut below and deflection_at_sections.
+        beam = Beam(ConstantSection(law.ei_max), case.tension, mesh)
         result = None
         if model == "sts":
             # No more model than the scene needs: below the first-slip curvature everywhere,
             # StS *is* the linear EI_max law, so the constant-EI_max solution is exact.
-            linear = Beam(ConstantSection(law.ei_max), case.tension, mesh).run(path.force)
-            limit = min(float(np.min(law.wires.onset)), float(np.min(law.mirror.onset)))
+            linear = beam.run(path.force)
+            limit = law.first_slip_either_sense
             reached = float(np.max(np.abs(linear.section_kappa)))
             if reached < limit:
                 result = linear
@@ -471,7 +474,6 @@ def deflect_tables(
                 )
         if result is None:
             result = Beam(section, case.tension, mesh).run(path.force, step)
-        beam = Beam(ConstantSection(law.ei_max), case.tension, mesh)  # shape interpolation only
         keys = _keys(case) | {"model": model}
         table.extend(
             **keys,
