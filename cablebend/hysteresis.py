@@ -40,7 +40,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import NDArray
 
-from cablebend.errors import InputError
+from cablebend import series
 from cablebend.geometry import FloatArray
 from cablebend.section import SectionLaw, WireSet
 
@@ -79,6 +79,7 @@ class SectionState:
         depth: Number of reversal points in use (n, C).
         full_stick: StS sections that have never left full stick (n,) bool; they are
             evaluated by the closed-form linear law M = EI_max kappa. None: all True.
+        contacts: Series-element state of the compliant wires (compatible TC), else None.
     """
 
     kappa: FloatArray
@@ -96,6 +97,7 @@ class SectionState:
     stack_h: FloatArray
     depth: IntArray
     full_stick: np.ndarray | None = None
+    contacts: series.ContactState | None = None
 
 
 @dataclass(frozen=True)
@@ -125,19 +127,16 @@ def _dg(u: FloatArray) -> FloatArray:
 
 
 class HysteresisLaw:
-    """The path-dependent version of a :class:`SectionLaw` (StS, or TC paper reading).
+    """The path-dependent version of a :class:`SectionLaw` (StS, TC compatible, TC paper).
 
     Args:
         law: The monotonic section law whose wires and constants are reused.
-
-    Raises:
-        InputError: for the TC compatible reading, which has no hysteresis law here.
     """
 
     def __init__(self, law: SectionLaw) -> None:
-        if law.model == "tc" and law.options.tc_reading != "paper":
-            raise InputError("--tc-reading = 'compatible': hysteresis is defined for the paper reading only")
         self.law = law
+        #: Compatible TC: the compliant wires are series wire–contact elements (series.py).
+        self.series = law.model == "tc" and law.options.tc_reading == "compatible"
         wires, mirror = law.wires, law.mirror
         self.ei_min = law.ei_min
         self.ei_max = law.ei_max
@@ -166,8 +165,12 @@ class HysteresisLaw:
         self.c_grad = wires.gradient[idx]
         self.c_relief = wires.relief[idx]
         self.c_lever = wires.lever[idx]
+        #: Series-element capacities in the two senses of Delta T and their c (series.py) [N], [-].
+        self.c_up = self.up[idx]
+        self.c_down = self.down[idx]
+        self.c_series = wires.series_c[idx]
         self._plus = self._own_frozen(wires, idx)
-        level_plus, level_minus = law.frozen_levels()
+        level_plus, level_minus = law.frozen_levels() if not self.series else (wires.onset * 0.0, wires.onset * 0.0)
         #: Own onsets of the monotonic law for kappa > 0 / kappa < 0 [1/m].
         self.onset_plus = wires.onset[idx]
         self.onset_minus = mirror.onset[idx]
@@ -202,6 +205,7 @@ class HysteresisLaw:
             slip=np.zeros((n, c), dtype=np.int64), direction=np.zeros(n, dtype=np.int64),
             stack_y=np.zeros((n, c, STACK_DEPTH)), stack_h=np.zeros((n, c, STACK_DEPTH)),
             depth=np.zeros((n, c), dtype=np.int64),
+            contacts=series.rest_state(n, c, STACK_DEPTH) if self.series else None,
         )  # fmt: skip
 
     # ------------------------------------------------------------------ pressure
@@ -391,7 +395,11 @@ class HysteresisLaw:
         slope = np.where(self.plain[None, :], slope, 0.0)
 
         new = state
-        if self.idx.size:
+        if self.series:
+            d_c, s_c, new = self._update_series(state, k1, sense, moving)
+            delta[:, self.idx] = d_c
+            slope[:, self.idx] = s_c
+        elif self.idx.size:
             d_c, s_c, new = self._update_contacts(state, k0, k1, sense, moving)
             delta[:, self.idx] = d_c
             slope[:, self.idx] = s_c
@@ -433,6 +441,33 @@ class HysteresisLaw:
             tangent[rows] = self.ei_min + np.where(inside, self.stick[None, :], 0.0) @ self.lever
         final = replace(state, kappa=k1, delta=delta, direction=direction, full_stick=linear)
         return SectionUpdate(moment, tangent, final)
+
+    def _update_series(
+        self, state: SectionState, k1: FloatArray, sense: IntArray, moving: np.ndarray
+    ) -> tuple[FloatArray, FloatArray, SectionState]:
+        """Compatible TC: series wire–contact elements (series.step); Delta T, slope, state.
+
+        The imposed stick increment of contact j is t = S_j kappa, so its sense of motion is
+        sgn(S_j) times the section's. A section that does not move keeps its state and gets the
+        tangent of continued motion in its last sense.
+        """
+        contacts = state.contacts
+        assert contacts is not None
+        last = np.where(state.direction != 0, state.direction, 1)
+        d_kappa = np.where(moving, sense, last)
+        d = (np.sign(self.c_stick)[None, :] * d_kappa[:, None]).astype(np.int64)
+        t1 = np.where(moving[:, None], self.c_stick[None, :] * k1[:, None], contacts.t)
+        f, rate, trial = series.step(contacts, t1, d, self.c_up, self.c_down, self.c_series)
+        keep = ~moving[:, None]
+        if keep.any():
+            trial = series.ContactState(
+                t=np.where(keep, contacts.t, trial.t), f=np.where(keep, contacts.f, trial.f),
+                last=np.where(keep, contacts.last, trial.last), slip=np.where(keep, contacts.slip, trial.slip),
+                slipped=np.where(keep, contacts.slipped, trial.slipped), stack_f=trial.stack_f,
+                stack_t=trial.stack_t, depth=np.where(keep, contacts.depth, trial.depth),
+            )  # fmt: skip
+            f = np.where(keep, contacts.f, f)
+        return f, rate * self.c_stick[None, :], replace(state, contacts=trial)
 
     def _update_contacts(
         self, state: SectionState, k0: FloatArray, k1: FloatArray, sense: IntArray, moving: np.ndarray

@@ -67,14 +67,21 @@ from cablebend.contact import (
     pressure_weights,
 )
 from cablebend.geometry import Cable, FloatArray, ei_max, ei_min, wire_phases
+from cablebend.series import tension_span
 
 ModelName = Literal["tc", "sts"]
 SlipCriterion = Literal["local", "cumulative"]
 TcReading = Literal["paper", "compatible"]
+Interface = Literal["inner", "both", "projected"]
 
 MODELS: tuple[ModelName, ...] = ("tc", "sts")
 SLIP_CRITERIA: tuple[SlipCriterion, ...] = ("local", "cumulative")
 TC_READINGS: tuple[TcReading, ...] = ("paper", "compatible")
+#: Friction on the outer-layer pressure term C_i of a wire of layer i (Cloutier 2013,
+#: eqs. 3.46, 3.47, 3.19; docs/model.md §5): ``inner`` mu (the inner interface only),
+#: ``both`` 2 mu (inner and outer interfaces), ``projected`` mu (1 - cos(beta_i + beta_i+1))
+#: (the outer layer already sliding along its own axis drags the wire).
+INTERFACES: tuple[Interface, ...] = ("inner", "both", "projected")
 
 #: Below this load ratio x = Q/(mu P) the compatible reading uses the series of
 #: h(x) = (1 - (1 - x)^(2/3)) / x; the truncation error is below 1e-12.
@@ -93,8 +100,13 @@ class ModelOptions:
     """Modelling choices of the section law; defaults are the documented readings.
 
     Attributes:
-        slip_criterion: StS criterion, ``local`` (Eq. (12), default) or ``cumulative``.
-        tc_reading: ``paper`` (default) or ``compatible`` (notes §6).
+        slip_criterion: Gross-slip criterion of every model, ``cumulative`` (Papailiou's
+            capstan, default) or ``local`` (Eq. (12)).
+        tc_reading: ``compatible`` (strain-compatible, admissible, default) or ``paper``
+            (reproduces the paper's figures; not admissible, docs/model.md §6, §11).
+        interface: Friction multiplier of the outer-layer pressure term (``INTERFACES``).
+        compliance_scale: lambda, the factor on the Mindlin compliance of the compatible
+            reading (1 = physics as derived; docs/model.md §13 for the calibration) [-].
         pressure_form: Outer-layer pressure term, ``balance`` (default), ``slip``,
             ``literal`` (contact.PRESSURE_FORMS).
         ellipticity: Hertz axis ratio, ``approx`` (Eq. (8), default) or ``exact``.
@@ -103,8 +115,10 @@ class ModelOptions:
         phase: Wire phase phi_0 [rad] for every layer; ``None`` = pi / n_i (default).
     """
 
-    slip_criterion: SlipCriterion = "local"
-    tc_reading: TcReading = "paper"
+    slip_criterion: SlipCriterion = "cumulative"
+    tc_reading: TcReading = "compatible"
+    interface: Interface = "inner"
+    compliance_scale: float = 1.0
     pressure_form: PressureForm = "balance"
     ellipticity: Ellipticity = "approx"
     mindlin: Mindlin = "one-body"
@@ -148,7 +162,9 @@ class WireSet:
     p_coef: FloatArray  # (wires, N) outer-layer slopes W_ik S_k(phi) [N m/rad]
     p_break: FloatArray  # (wires, N) outer-layer onsets kappa_sk(phi) [1/m]
     relief: FloatArray  # E A sin(beta) D / R: relief per unit mu P (1-(1-x)^(2/3)) [-]
-    smear: FloatArray  # E A sin(beta) Delta phi D / R: compatible-reading factor [-]
+    smear: FloatArray  # E A sin(beta) Delta phi D / R = 1.5 k Delta phi: compatible-reading factor [-]
+    series_c: FloatArray  # c = lambda smear: relief at gross slip per unit capacity (series.py) [-]
+    gross_onset: FloatArray  # curvature of gross slip, kappa_s (1 + c) for the compatible TC [1/m]
 
 
 def first_crossing(
@@ -196,6 +212,44 @@ def first_crossing(
     return result
 
 
+def interface_factors(cable: Cable, interface: Interface) -> FloatArray:
+    """Friction multiplier of the outer-layer pressure term of each layer, over mu [-].
+
+    A wire of layer i lies between layer i-1 (pressure T_i sin(beta_i) + C_i per radian) and
+    layer i+1 (pressure C_i). Its friction resistance per radian is mu (T_i sin(beta_i) + C_i)
+    on the inner interface plus, on the outer one (Cloutier 2013, docs/model.md §5):
+
+    * ``inner`` (eq. 3.46; Papailiou 1997): nothing, factor 1;
+    * ``both`` (eq. 3.47): mu C_i, the outer layer held, factor 2;
+    * ``projected`` (eq. 3.19): -mu C_i cos(psi), psi = beta_i + beta_i+1 the crossing angle,
+      the outer layer sliding along its own axis and dragging the wire, factor 1 - cos(psi).
+
+    Row 0 (core) and the outer layer (C_N = 0) get 1.
+    """
+    layers = cable.layers
+    factors = np.ones(len(layers))
+    for i in range(1, len(layers) - 1):
+        if interface == "both":
+            factors[i] = 2.0
+        elif interface == "projected":
+            factors[i] = 1.0 - math.cos(layers[i].lay_angle + layers[i + 1].lay_angle)
+    return factors
+
+
+def friction_weights(cable: Cable, form: PressureForm, interface: Interface) -> FloatArray:
+    """Weights W[i, k] of the layer tensions in the friction capacity per radian over mu [-].
+
+    ``contact.pressure_weights`` (the normal pressure, Eqs. (2)/(3)) with the outer-layer
+    terms k > i of row i multiplied by ``interface_factors`` (the contact force of the Hertz
+    ellipse keeps the unscaled pressure).
+    """
+    weights = pressure_weights(cable, form)
+    factors = interface_factors(cable, interface)
+    scaled = weights * factors[:, None]
+    np.fill_diagonal(scaled, np.diag(weights))
+    return np.asarray(scaled, dtype=np.float64)
+
+
 class SectionLaw:
     """Monotonic moment–curvature law of one cable at one tension and friction.
 
@@ -232,7 +286,7 @@ class SectionLaw:
             opts.bearing_yield,
         )
         self._t0 = initial_tensions(cable, self.tension)
-        self._weights = pressure_weights(cable, opts.pressure_form)
+        self._weights = friction_weights(cable, opts.pressure_form, opts.interface)
         self.wires = self._build_wires(1.0)
         #: The same wires' constants at -phi: wire j under a curvature -kappa is in the state
         #: of a wire at -phi_j under +kappa (mirror about the bending plane). Used by the
@@ -318,6 +372,8 @@ class SectionLaw:
                 "p_break",
                 "relief",
                 "smear",
+                "series_c",
+                "gross_onset",
             )
         }
         w = self._weights
@@ -326,15 +382,21 @@ class SectionLaw:
             phi = mirror * wire_phases(lay.wire_count, self.options.phase)
             s_i, g_i = self._layer_constants(i, phi)
             local = self._local_onsets(i, phi)
-            use_local = self.model == "tc" or self.options.slip_criterion == "local"
-            onset = local[i] if use_local else self._cumulative_onsets(i, phi)
+            contact = self.contacts[i - 1]
+            compliant = self.model == "tc" and not contact.line_contact
+            if self.options.slip_criterion == "local":
+                onset = local[i]
+            else:
+                onset = self._cumulative_onsets(i, phi)
+                if compliant and self.options.tc_reading == "paper":
+                    # The paper reading's relief (Eq. (15)) ends at Q = mu P (x = 1): its gross
+                    # slip comes at whichever criterion is met first (docs/model.md §6).
+                    onset = np.minimum(onset, local[i])
             coef = np.zeros((phi.size, n_layers))
             breaks = np.zeros((phi.size, n_layers))
             for k in range(i + 1, n_layers + 1):
                 coef[:, k - 1] = w[i, k] * self._layer_constants(k, phi)[0]
                 breaks[:, k - 1] = local[k]
-            contact = self.contacts[i - 1]
-            compliant = self.model == "tc" and not contact.line_contact
             sin_beta = math.sin(lay.lay_angle)
             ea = lay.youngs_modulus * lay.wire_area
             d_const = contact.mindlin_constant if compliant else 0.0
@@ -353,7 +415,11 @@ class SectionLaw:
             rows["p_coef"].append(coef)
             rows["p_break"].append(breaks)
             rows["relief"].append(np.full(size, ea * sin_beta * d_const / lay.lay_radius))
-            rows["smear"].append(np.full(size, ea * sin_beta * dphi * d_const / lay.lay_radius))
+            smear = ea * sin_beta * dphi * d_const / lay.lay_radius
+            rows["smear"].append(np.full(size, smear))
+            series_c = self.options.compliance_scale * smear if self.options.tc_reading == "compatible" else 0.0
+            rows["series_c"].append(np.full(size, series_c))
+            rows["gross_onset"].append(onset * (1.0 + series_c))
         cat = {key: np.concatenate(val, axis=0) for key, val in rows.items()}
         return WireSet(
             layer=cat["layer"].astype(int),
@@ -370,23 +436,25 @@ class SectionLaw:
             p_break=cat["p_break"],
             relief=cat["relief"],
             smear=cat["smear"],
+            series_c=cat["series_c"],
+            gross_onset=cat["gross_onset"],
         )
 
     # ----------------------------------------------------------------- queries
     @property
     def first_slip_curvature(self) -> float:
-        """Smallest gross-slip onset curvature of any wire [1/m]."""
-        return float(np.min(self.wires.onset))
+        """Smallest gross-slip curvature of any wire [1/m]."""
+        return float(np.min(self.wires.gross_onset))
 
     @property
     def first_slip_either_sense(self) -> float:
         """Smallest onset curvature for bending in either sense (+kappa or -kappa) [1/m]."""
-        return min(self.first_slip_curvature, float(np.min(self.mirror.onset)))
+        return min(self.first_slip_curvature, float(np.min(self.mirror.gross_onset)))
 
     def layer_first_slip(self) -> list[float]:
         """First gross-slip onset curvature of each helical layer 1 ... N [1/m]."""
         wires = self.wires
-        return [float(np.min(wires.onset[wires.layer == i])) for i in range(1, self.cable.layer_count + 1)]
+        return [float(np.min(wires.gross_onset[wires.layer == i])) for i in range(1, self.cable.layer_count + 1)]
 
     def increments(self, kappa: FloatArray, mirror: bool = False) -> tuple[FloatArray, FloatArray]:
         """Wire tension increments Delta T and their derivatives dDelta T/dkappa.
@@ -407,7 +475,11 @@ class SectionLaw:
         delta = stick * k_eff
         slope = np.where(stuck, stick, 0.0)
         comp = wr.compliant
-        if self.model == "tc" and comp.any():
+        if self.model == "tc" and comp.any() and self.options.tc_reading == "compatible":
+            d_tc, s_tc = self._series_increments(wr, comp, k)
+            delta[comp] = d_tc
+            slope[comp] = s_tc
+        elif self.model == "tc" and comp.any():
             d_tc, s_tc = self._compliant_increments(wr, comp, k_eff, stuck[comp])
             delta[comp] = d_tc
             slope[comp] = s_tc
@@ -427,6 +499,23 @@ class SectionLaw:
             delta = np.array([self.increments(np.array([k]), mirror)[0][w, 0] for w, k in enumerate(at)])
             levels.append(np.where(finite, delta, np.sign(wr.stick) * np.inf))
         return levels[0], levels[1]
+
+    @staticmethod
+    def _series_increments(wr: WireSet, comp: np.ndarray, k: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """Compatible TC increments on first loading: the series wire–contact element [N], [N m].
+
+        The virgin curve of ``series``: Delta T = S kappa_s x(kappa / kappa_s) with
+        kappa / kappa_s = x + c (1 - (1 - x)^(2/3)) (Eq. (15) in series with the wire, the
+        strain-compatible reading of Eq. (17); docs/model.md §6), capacity |S| kappa_s from the
+        slip criterion; gross slip at kappa_s (1 + c), where Delta T = S kappa_s.
+        """
+        stick = wr.stick[comp, None]
+        size = np.abs(stick)
+        with np.errstate(invalid="ignore"):
+            cap = np.where(size > 0.0, size * wr.onset[comp, None], 0.0)
+        span, rate = tension_span(size * k, cap, wr.series_c[comp, None])
+        sign = np.sign(stick)
+        return sign * span, stick * rate
 
     def _compliant_increments(
         self, wr: WireSet, comp: np.ndarray, k_eff: FloatArray, stuck: np.ndarray
@@ -488,7 +577,7 @@ class SectionLaw:
         # Below SECANT_KAPPA_MIN, M / kappa is rounding (M is subnormal): use the limit, the tangent.
         with np.errstate(divide="ignore", invalid="ignore"):
             secant = np.where(mag > SECANT_KAPPA_MIN, moment / np.where(mag > 0.0, mag, 1.0), tangent)
-        slipped = np.mean(mag[None, :] >= self.wires.onset[:, None], axis=0)
+        slipped = np.mean(mag[None, :] >= self.wires.gross_onset[:, None], axis=0)
         return SectionResult(mag * sign, moment * sign, tangent, secant, slipped.astype(np.float64))
 
     def initial_stiffness(self) -> float:

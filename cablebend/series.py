@@ -1,0 +1,268 @@
+"""The admissible TC wire: an elastic wire in series with its contacts' Mindlin element.
+
+Pipeline stage 3/4 kernel, pure numpy, no I/O. Every quantity is a *tension* [N] so that one
+element serves every wire (docs/model.md §6, docs/hysteresis.md §7):
+
+* t = S kappa — the stick increment the wire would carry if its contacts did not yield
+  (TC paper Eq. (13)); S = E A R sin(phi) cos^2(beta) [N m];
+* f = Delta T — the wire's actual tension increment [N];
+* u = t - f — the contact relief, the contacts' tangential displacement expressed as the wire
+  tension it removes (the strain-compatible reading of Eq. (17): eps = eps_stick + d(delta u)/ds,
+  notes/physics.md §6, §12) [N].
+
+The contact element follows Mindlin (1949) and Mindlin & Deresiewicz (1953) in the normalised
+form of the TC paper's Eq. (15), u = c L g(f / L), g(x) = 1 - (1 - x)^(2/3), with a capacity
+L (the tension increment at gross slip, from the slip criterion) and c = u_s / L the relief at
+gross slip per unit capacity (c = lambda * E A sin(beta) Delta phi D / R: the linear range is
+the compatible solution f = t / (1 + (2/3) c), docs/model.md §6). Capacities differ in the two
+senses (L_up for f > 0, L_down for f < 0): the element is an Iwan model (parallel Jenkins
+elements with the Mindlin density of slip thresholds, docs/hysteresis.md §7) whose thresholds
+are scaled per sense, and its exact closed form is
+
+* virgin curve in sense s: u = s c L_s g(|f| / L_s);
+* branch from a reversal point (f_r, t_r) in direction d: u = u_r + d c L g(d (f - f_r) / L)
+  with L = L_up + L_down (Masing's factor 2 when L_up = L_down);
+* Masing memory: a branch that reaches the reversal point it started inside closes that loop;
+  the outermost branch rejoins the opposite virgin curve at f = -(L_d / L_-d) f_1 (the scaled
+  mirror of its reversal point f_1), or reaches gross slip there if the contact has slipped;
+* gross slip at f = L_up or f = -L_down: f stays, u = t - f grows.
+
+Each Jenkins element has a fixed admissible interval [-theta L_down, theta L_up] that contains
+0, so every element, and hence every wire, dissipates >= 0 on any closed path (Il'yushin's
+postulate holds for this associated model), and the wire tangent df/dt lies in [0, 1].
+With c = 0 the element is the StS elastic-perfectly-plastic wire.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cablebend.geometry import FloatArray
+
+IntArray = np.ndarray
+
+#: Newton iterations of the branch solve; both iterations start on the convex side of the
+#: root and converge monotonically and quadratically (6 reach rounding from any start).
+_NEWTON_STEPS = 8
+#: Branch-solve switch: below this load ratio x Newton runs in x, above it in z = (1 - x)^(1/3).
+_X_SWITCH = 0.5
+
+
+def mindlin_shape(x: FloatArray) -> FloatArray:
+    """g(x) = 1 - (1 - x)^(2/3), x in [0, 1], without cancellation at small x [-].
+
+    The normalised Cattaneo–Mindlin displacement (TC paper Eq. (15)).
+    """
+    with np.errstate(divide="ignore"):
+        return np.asarray(-np.expm1((2.0 / 3.0) * np.log1p(-np.clip(x, 0.0, 1.0))), dtype=np.float64)
+
+
+def solve_branch(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Solve tau = x + c g(x) for the load ratio x in [0, 1]; also dx/dtau [-].
+
+    tau is the imposed stick increment along the curve over its capacity; tau >= 1 + c is gross
+    slip (x = 1, dx/dtau = 0). For x <= 1/2 Newton runs on F(x) = x + c g(x) - tau from
+    x_0 = tau / (1 + 2c/3) >= root (g(x) >= 2x/3); above, on z^3 + c z^2 = 1 + c - tau with
+    z = (1 - x)^(1/3) from z_0 = min(sqrt(R / c), R^(1/3), 1) >= root. Both functions are
+    increasing and convex on their intervals, so the iterates decrease monotonically to the root.
+
+    Args:
+        tau: Normalised imposed increment (>= 0) [-].
+        c: Relief at gross slip per unit capacity (>= 0), broadcastable to tau [-].
+    """
+    tau = np.asarray(tau, dtype=np.float64)
+    c = np.broadcast_to(np.asarray(c, dtype=np.float64), tau.shape)
+    tau = np.clip(tau, 0.0, 1.0 + c)
+    x = np.zeros_like(tau)
+    slope = np.zeros_like(tau)
+    low = tau <= _X_SWITCH + c * (1.0 - _X_SWITCH ** (2.0 / 3.0))
+    if low.any():
+        t_l, c_l = tau[low], c[low]
+        xl = t_l / (1.0 + (2.0 / 3.0) * c_l)
+        for _ in range(_NEWTON_STEPS):
+            deriv = 1.0 + c_l * (2.0 / 3.0) * (1.0 - xl) ** (-1.0 / 3.0)
+            xl = xl - (xl + c_l * mindlin_shape(xl) - t_l) / deriv
+        xl = np.clip(xl, 0.0, _X_SWITCH)
+        x[low] = xl
+        slope[low] = 1.0 / (1.0 + c_l * (2.0 / 3.0) * (1.0 - xl) ** (-1.0 / 3.0))
+    high = ~low
+    if high.any():
+        t_h, c_h = tau[high], c[high]
+        rest = np.maximum(1.0 + c_h - t_h, 0.0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            z = np.minimum(np.minimum(np.where(c_h > 0.0, np.sqrt(rest / c_h), np.inf), np.cbrt(rest)), 1.0)
+            for _ in range(_NEWTON_STEPS):
+                deriv = 3.0 * z * z + 2.0 * c_h * z
+                step = np.where(deriv > 0.0, (z * z * z + c_h * z * z - rest) / deriv, 0.0)
+                z = np.maximum(z - step, 0.0)
+            x[high] = 1.0 - z * z * z
+            slope[high] = np.where(z > 0.0, z / (z + (2.0 / 3.0) * c_h), 0.0)
+    return x, slope
+
+
+def tension_span(dt: FloatArray, cap: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Force change along a curve of capacity ``cap`` for an imposed change dt >= 0 [N]; d/d(dt).
+
+    f - f_r = cap x(dt / cap) (``solve_branch``); an infinite capacity is the linear limit
+    dt / (1 + 2c/3); a zero capacity carries nothing.
+    """
+    cap = np.asarray(cap, dtype=np.float64)
+    finite = np.isfinite(cap) & (cap > 0.0)
+    safe = np.where(finite, cap, 1.0)
+    x, dx = solve_branch(np.where(finite, dt / safe, 0.0), c)
+    linear = 1.0 / (1.0 + (2.0 / 3.0) * np.asarray(c))
+    span = np.where(finite, safe * x, np.where(np.isinf(cap), dt * linear, 0.0))
+    slope = np.where(finite, dx, np.where(np.isinf(cap), linear, 0.0))
+    return np.asarray(span, dtype=np.float64), np.asarray(slope, dtype=np.float64)
+
+
+def imposed_span(df: FloatArray, cap: FloatArray, c: FloatArray) -> FloatArray:
+    """Imposed change dt that moves the force by df >= 0 along a curve of capacity ``cap`` [N].
+
+    The inverse of ``tension_span``: dt = df + c cap g(df / cap).
+    """
+    cap = np.asarray(cap, dtype=np.float64)
+    finite = np.isfinite(cap) & (cap > 0.0)
+    safe = np.where(finite, cap, 1.0)
+    curved = df + c * safe * mindlin_shape(np.where(finite, df / safe, 0.0))
+    return np.asarray(np.where(finite, curved, df * (1.0 + (2.0 / 3.0) * np.asarray(c))), dtype=np.float64)
+
+
+def virgin(t: FloatArray, up: FloatArray, down: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray, np.ndarray]:
+    """First loading from rest: f(t), df/dt and the gross-slip flag [N], [-], bool.
+
+    The virgin curve of the sense of t (capacity ``up`` for t > 0, ``down`` for t < 0).
+    """
+    t = np.asarray(t, dtype=np.float64)
+    sense = np.where(t < 0.0, -1.0, 1.0)
+    cap = np.where(t < 0.0, down, up)
+    span, slope = tension_span(np.abs(t), cap, c)
+    slipped = np.isfinite(cap) & (np.abs(t) >= imposed_span(cap, cap, c)) & (t != 0.0)
+    return sense * span, slope, slipped
+
+
+@dataclass(frozen=True)
+class ContactState:
+    """Committed state of series elements, shape (n, C) (arrays are never modified in place).
+
+    Attributes:
+        t: Imposed stick increment at the committed point [N].
+        f: Wire tension increment [N].
+        last: Direction of the last change of t (0 before any) [-].
+        slip: +1 / -1 in gross slip in that sense, 0 otherwise [-].
+        slipped: The contact has slipped grossly at least once (its virgin curve is gone).
+        stack_f, stack_t: Reversal points (f_r, t_r), shape (n, C, depth) [N].
+        depth: Reversal points in use [-].
+    """
+
+    t: FloatArray
+    f: FloatArray
+    last: IntArray
+    slip: IntArray
+    slipped: np.ndarray
+    stack_f: FloatArray
+    stack_t: FloatArray
+    depth: IntArray
+
+
+def rest_state(n: int, c: int, depth: int = 8) -> ContactState:
+    """Elements at rest (t = f = 0, virgin)."""
+    zeros = np.zeros((n, c))
+    ints = np.zeros((n, c), dtype=np.int64)
+    return ContactState(zeros, zeros, ints, ints, np.zeros((n, c), dtype=bool),
+                        np.zeros((n, c, depth)), np.zeros((n, c, depth)), ints)  # fmt: skip
+
+
+def _take(stack: FloatArray, index: IntArray) -> FloatArray:
+    return np.asarray(np.take_along_axis(stack, np.maximum(index, 0)[..., None], axis=2)[..., 0], dtype=np.float64)
+
+
+def step(
+    state: ContactState, t1: FloatArray, d: IntArray, up: FloatArray, down: FloatArray, c: FloatArray
+) -> tuple[FloatArray, FloatArray, ContactState]:
+    """Move every element from its committed t to ``t1`` in direction ``d``; f, df/dt, state.
+
+    The path inside the step is monotone in t, so the result is exact for any step size: the
+    loops a step closes, its return to the virgin curve and its gross slip are all decided by
+    where t1 lies relative to the reversal points, not by the step length. Called with
+    t1 = t and d the sense of continued motion, it returns the tangent of that motion (the
+    caller keeps the committed state). d = 0 marks inert elements (S = 0): nothing changes.
+
+    Args:
+        state: Committed state.
+        t1: New imposed increments (n, C) [N].
+        d: Direction of motion in t (n, C): +1, -1, or 0 for inert elements [-].
+        up, down: Capacities in the two senses (C,) [N] (inf: never slips in that sense).
+        c: Relief at gross slip per unit capacity (C,) [-].
+    """
+    n, m = state.f.shape
+    d = np.asarray(d, dtype=np.int64)
+    df_ = d.astype(np.float64)
+    span_cap = up + down
+    cap_d = np.where(d > 0, up, down)
+    cap_back = np.where(d > 0, down, up)
+    stack_f, stack_t, depth = state.stack_f, state.stack_t, state.depth
+    slip, slipped = state.slip, state.slipped
+    moving = d != 0
+    reverse = moving & (state.last != 0) & (state.last != d)
+    # A gross slip reversed: every Jenkins element is at its limit; one reversal point remains.
+    from_slip = reverse & (slip != 0)
+    # A stuck or micro-slipping element reversed: push the reversal point (Masing memory).
+    push = reverse & (slip == 0)
+    if from_slip.any() or push.any():
+        stack_f, stack_t = stack_f.copy(), stack_t.copy()
+        if int(np.max(np.where(push, depth, 0))) + 1 > stack_f.shape[2]:
+            grow = stack_f.shape[2]
+            stack_f = np.concatenate([stack_f, np.zeros((n, m, grow))], axis=2)
+            stack_t = np.concatenate([stack_t, np.zeros((n, m, grow))], axis=2)
+        slot = np.where(from_slip, 0, depth)
+        rows, cols = np.nonzero(from_slip | push)
+        stack_f[rows, cols, slot[rows, cols]] = state.f[rows, cols]
+        stack_t[rows, cols, slot[rows, cols]] = state.t[rows, cols]
+        depth = np.where(from_slip, 1, np.where(push, depth + 1, depth))
+        slip = np.where(from_slip, 0, slip)
+    sliding = moving & (slip != 0) & (slip == d)
+    curve = ~sliding & moving
+    # Masing memory: close every loop the new point passes. At depth 1 the bound is where the
+    # branch rejoins the opposite virgin curve, at the scaled mirror f = -(L_d / L_-d) f_1 of
+    # the reversal point (the opposite capacity if the element slipped there).
+    f1, t1r = stack_f[..., 0], stack_t[..., 0]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        outer_df = np.abs(f1) * span_cap / np.where(cap_back > 0.0, cap_back, 1.0)
+    outer_df = np.where(np.isnan(outer_df) | (f1 == 0.0), 0.0, outer_df)
+    outer_t = t1r + df_ * imposed_span(outer_df, span_cap, c)
+    for _ in range(stack_f.shape[2] + 1):
+        bound = np.where(depth >= 2, _take(stack_t, depth - 2), outer_t)
+        passes = curve & (depth >= 1) & (df_ * (t1 - bound) >= 0.0)
+        if not passes.any():
+            break
+        depth = np.where(passes, np.where(depth >= 2, depth - 2, 0), depth)
+    top = depth - 1
+    f_r = np.where(depth >= 1, _take(stack_f, top), 0.0)
+    t_r = np.where(depth >= 1, _take(stack_t, top), 0.0)
+    cap = np.where(depth >= 1, span_cap, cap_d)
+    dt = np.maximum(df_ * (t1 - t_r), 0.0)
+    span, slope = tension_span(dt, cap, c)
+    f_curve = f_r + df_ * span
+    # Gross slip: on the envelope of an element that has slipped before, or where the curve
+    # reaches the capacity of the sense of motion.
+    limit = df_ * cap_d
+    reach = np.isfinite(cap_d) & (df_ * (f_curve - limit) >= -1e-12 * np.abs(limit))
+    reach |= (depth == 0) & slipped
+    new_slip = curve & reach
+    f_new = np.where(new_slip, limit, f_curve)
+    f_new = np.where(sliding | ~moving, state.f, f_new)
+    slope = np.where(new_slip | sliding | ~moving, 0.0, slope)
+    trial = ContactState(
+        t=np.where(moving, t1, state.t),
+        f=f_new,
+        last=np.where(moving, d, state.last),
+        slip=np.where(new_slip, d, np.where(curve, 0, slip)),
+        slipped=slipped | new_slip,
+        stack_f=stack_f,
+        stack_t=stack_t,
+        depth=np.where(new_slip, 0, depth),
+    )
+    return f_new, slope, trial
