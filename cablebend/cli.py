@@ -47,9 +47,17 @@ MuOpt = Annotated[
 ]
 ModelOpt = Annotated[str, typer.Option("--model", help="Section model: tc, sts or both.")]
 CriterionOpt = Annotated[
-    str, typer.Option("--slip-criterion", help="StS gross-slip criterion: local (Eq. 12) or cumulative (capstan).")
+    str, typer.Option("--slip-criterion", help="Gross-slip criterion: cumulative (capstan) or local (Eq. 12).")
 ]
-ReadingOpt = Annotated[str, typer.Option("--tc-reading", help="TC reading: paper or compatible (docs/model.md).")]
+ReadingOpt = Annotated[
+    str, typer.Option("--tc-reading", help="TC reading: compatible (admissible) or paper (docs/model.md).")
+]
+InterfaceOpt = Annotated[
+    str, typer.Option("--interface", help="Friction on the outer-layer pressure: inner, both or projected.")
+]
+ScaleOpt = Annotated[
+    float, typer.Option("--compliance-scale", help="Factor on the compatible TC's Mindlin compliance (1 = derived).")
+]
 PressureOpt = Annotated[
     str, typer.Option("--pressure-form", help="Inner-pressure form: balance, slip (Eq. 12) or literal (Eq. 6).")
 ]
@@ -80,6 +88,8 @@ def _choice(option: str, value: str, allowed: tuple[str, ...]) -> str:
 def model_options(
     slip_criterion: str,
     tc_reading: str,
+    interface: str,
+    compliance_scale: float,
     pressure_form: str,
     ellipticity: str,
     mindlin: str,
@@ -88,13 +98,22 @@ def model_options(
 ) -> ModelOptions:
     """Validated :class:`ModelOptions` from the shared command-line options."""
     from cablebend.contact import PRESSURE_FORMS
-    from cablebend.section import SLIP_CRITERIA, TC_READINGS, ModelOptions
+    from cablebend.section import COMPLIANCE_SCALE_RANGE, INTERFACES, SLIP_CRITERIA, TC_READINGS, ModelOptions
 
     if phase_deg is not None and not math.isfinite(phase_deg):
         raise InputError(f"--phase-deg = {phase_deg!r}: must be a finite angle in degrees")
+    low, high = COMPLIANCE_SCALE_RANGE
+    if not (low <= compliance_scale <= high):
+        raise InputError(f"--compliance-scale = {compliance_scale!r}: outside the allowed range [{low:g}, {high:g}]")
+    if compliance_scale != 1.0 and tc_reading != "compatible":
+        raise InputError(
+            f"--compliance-scale = {compliance_scale!r}: applies to --tc-reading compatible only, not {tc_reading!r}"
+        )
     return ModelOptions(
         slip_criterion=_choice("--slip-criterion", slip_criterion, SLIP_CRITERIA),  # type: ignore[arg-type]
         tc_reading=_choice("--tc-reading", tc_reading, TC_READINGS),  # type: ignore[arg-type]
+        interface=_choice("--interface", interface, INTERFACES),  # type: ignore[arg-type]
+        compliance_scale=float(compliance_scale),
         pressure_form=_choice("--pressure-form", pressure_form, PRESSURE_FORMS),  # type: ignore[arg-type]
         ellipticity=_choice("--ellipticity", ellipticity, ("approx", "exact")),  # type: ignore[arg-type]
         mindlin=_choice("--mindlin", mindlin, ("one-body", "two-body")),  # type: ignore[arg-type]
@@ -123,6 +142,14 @@ def prepare(
     desc = load_conductor(conductor)
     cases = cases_for(desc, model, tension, mu)
     return desc, cases, model_options(*choices)  # type: ignore[arg-type]
+
+
+def warn_admissibility(desc: Conductor, cases: list[Case], options: ModelOptions) -> None:
+    """Print, whatever --quiet says, one warning per case whose law is not admissible."""
+    from cablebend.tables import admissibility_warnings
+
+    for message in admissibility_warnings(desc.to_cable(), cases, options):
+        print(f"cablebend: {message}", file=sys.stderr)
 
 
 class _Progress:
@@ -203,8 +230,10 @@ def ei(
     tension: TensionOpt = "0.26",
     mu: MuOpt = None,
     model: ModelOpt = "tc",
-    slip_criterion: CriterionOpt = "local",
-    tc_reading: ReadingOpt = "paper",
+    slip_criterion: CriterionOpt = "cumulative",
+    tc_reading: ReadingOpt = "compatible",
+    interface: InterfaceOpt = "inner",
+    compliance_scale: ScaleOpt = 1.0,
     pressure_form: PressureOpt = "balance",
     ellipticity: EllipticityOpt = "approx",
     mindlin: MindlinOpt = "one-body",
@@ -229,8 +258,10 @@ def ei(
 
         desc, cases, options = prepare(
             conductor, model, tension, mu,
-            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg,
+            slip_criterion, tc_reading, interface, compliance_scale, pressure_form, ellipticity, mindlin, bearing_yield,
+            phase_deg,
         )  # fmt: skip
+        warn_admissibility(desc, cases, options)
         grid = curvature_grid(kappa_min, kappa_max, points)
         _check_plot(plot)
         table = ei_table(desc.to_cable(), cases, grid, options)
@@ -241,6 +272,8 @@ def ei(
             save(ei_figure(table, desc.name), plot)
         for note in table.notes:
             _say(quiet, f"cablebend: {note}")
+        for warning in table.warnings:
+            print(f"cablebend: {warning}", file=sys.stderr)
         _summary(quiet, "ei", desc.name, cases, f"{points} curvatures, {table.rows} rows", start)
 
     _run(body)
@@ -252,8 +285,10 @@ def show(
     tension: TensionOpt = "0.26",
     mu: MuOpt = None,
     model: ModelOpt = "tc",
-    slip_criterion: CriterionOpt = "local",
-    tc_reading: ReadingOpt = "paper",
+    slip_criterion: CriterionOpt = "cumulative",
+    tc_reading: ReadingOpt = "compatible",
+    interface: InterfaceOpt = "inner",
+    compliance_scale: ScaleOpt = 1.0,
     pressure_form: PressureOpt = "balance",
     ellipticity: EllipticityOpt = "approx",
     mindlin: MindlinOpt = "one-body",
@@ -274,8 +309,10 @@ def show(
 
         desc, cases, options = prepare(
             conductor, model, tension, mu,
-            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg,
+            slip_criterion, tc_reading, interface, compliance_scale, pressure_form, ellipticity, mindlin, bearing_yield,
+            phase_deg,
         )  # fmt: skip
+        warn_admissibility(desc, cases, options)
         table = show_table(desc.to_cable(), cases, options)
         write_table(table, output, sys.stdout)
         first = table.data
@@ -346,8 +383,10 @@ def loop(
     ] = None,
     mu: MuOpt = None,
     model: ModelOpt = "tc",
-    slip_criterion: CriterionOpt = "local",
-    tc_reading: ReadingOpt = "paper",
+    slip_criterion: CriterionOpt = "cumulative",
+    tc_reading: ReadingOpt = "compatible",
+    interface: InterfaceOpt = "inner",
+    compliance_scale: ScaleOpt = 1.0,
     pressure_form: PressureOpt = "balance",
     ellipticity: EllipticityOpt = "approx",
     mindlin: MindlinOpt = "one-body",
@@ -375,8 +414,10 @@ def loop(
 
         desc, cases, options = prepare(
             conductor, model, tension, mu,
-            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg,
+            slip_criterion, tc_reading, interface, compliance_scale, pressure_form, ellipticity, mindlin, bearing_yield,
+            phase_deg,
         )  # fmt: skip
+        warn_admissibility(desc, cases, options)
         if (amplitude is None) == (history is None):
             raise InputError("give exactly one of --amplitude K or --history FILE")
         path_values = None
@@ -431,8 +472,10 @@ def damping(
     ] = 200,
     mu: MuOpt = None,
     model: ModelOpt = "tc",
-    slip_criterion: CriterionOpt = "local",
-    tc_reading: ReadingOpt = "paper",
+    slip_criterion: CriterionOpt = "cumulative",
+    tc_reading: ReadingOpt = "compatible",
+    interface: InterfaceOpt = "inner",
+    compliance_scale: ScaleOpt = 1.0,
     pressure_form: PressureOpt = "balance",
     ellipticity: EllipticityOpt = "approx",
     mindlin: MindlinOpt = "one-body",
@@ -454,8 +497,10 @@ def damping(
 
         desc, cases, options = prepare(
             conductor, model, tension, mu,
-            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg,
+            slip_criterion, tc_reading, interface, compliance_scale, pressure_form, ellipticity, mindlin, bearing_yield,
+            phase_deg,
         )  # fmt: skip
+        warn_admissibility(desc, cases, options)
         values = parse_amplitudes(amplitudes)
         check_cycle_options(cycles, points_per_cycle, minimum_cycles=2)
         _check_plot(plot)
@@ -490,8 +535,10 @@ def deflect(
     ] = None,
     model: Annotated[str, typer.Option("--model", help="Section model: tc, sts, ei-max or ei-min.")] = "tc",
     mu: MuOpt = None,
-    slip_criterion: CriterionOpt = "local",
-    tc_reading: ReadingOpt = "paper",
+    slip_criterion: CriterionOpt = "cumulative",
+    tc_reading: ReadingOpt = "compatible",
+    interface: InterfaceOpt = "inner",
+    compliance_scale: ScaleOpt = 1.0,
     pressure_form: PressureOpt = "balance",
     ellipticity: EllipticityOpt = "approx",
     mindlin: MindlinOpt = "one-body",
@@ -519,8 +566,10 @@ def deflect(
         chosen = _choice("--model", model, DEFLECT_MODELS)
         desc, cases, options = prepare(
             conductor, "sts" if chosen.startswith("ei") else chosen, tension, mu,
-            slip_criterion, tc_reading, pressure_form, ellipticity, mindlin, bearing_yield, phase_deg,
+            slip_criterion, tc_reading, interface, compliance_scale, pressure_form, ellipticity, mindlin, bearing_yield,
+            phase_deg,
         )  # fmt: skip
+        warn_admissibility(desc, cases, options)
         for name, value in (("--length", length), ("--force", abs(force))):
             if not (value > 0.0 and math.isfinite(value)):
                 raise InputError(f"{name} = {value!r}: outside the allowed range (0, inf)")

@@ -170,7 +170,7 @@ class HysteresisLaw:
         self.c_down = self.down[idx]
         self.c_series = wires.series_c[idx]
         self._plus = self._own_frozen(wires, idx)
-        level_plus, level_minus = law.frozen_levels() if not self.series else (wires.onset * 0.0, wires.onset * 0.0)
+        level_plus, level_minus = law.frozen_levels() if not self.series else (np.zeros(wires.onset.size),) * 2
         #: Own onsets of the monotonic law for kappa > 0 / kappa < 0 [1/m].
         self.onset_plus = wires.onset[idx]
         self.onset_minus = mirror.onset[idx]

@@ -82,6 +82,9 @@ TC_READINGS: tuple[TcReading, ...] = ("paper", "compatible")
 #: ``both`` 2 mu (inner and outer interfaces), ``projected`` mu (1 - cos(beta_i + beta_i+1))
 #: (the outer layer already sliding along its own axis drags the wire).
 INTERFACES: tuple[Interface, ...] = ("inner", "both", "projected")
+#: Allowed compliance scale lambda [-]: 0 is the StS limit (rigid contacts); above 100 the
+#: contacts would be softer than any Mindlin estimate by two orders of magnitude.
+COMPLIANCE_SCALE_RANGE = (0.0, 100.0)
 
 #: Below this load ratio x = Q/(mu P) the compatible reading uses the series of
 #: h(x) = (1 - (1 - x)^(2/3)) / x; the truncation error is below 1e-12.
@@ -450,6 +453,25 @@ class SectionLaw:
     def first_slip_either_sense(self) -> float:
         """Smallest onset curvature for bending in either sense (+kappa or -kappa) [1/m]."""
         return min(self.first_slip_curvature, float(np.min(self.mirror.gross_onset)))
+
+    def inadmissible_wires(self) -> np.ndarray:
+        """Wires whose law is not admissible: bool per wire of ``wires``.
+
+        Only the TC paper reading has such wires (docs/model.md §11): per wire the linear relief
+        is (2/3) F G kappa against the stick increment |S| kappa (F = ``relief``,
+        G = ``gradient``), so the elastic stiffness is negative where |tan(phi)| = |S|/G < (2/3) F,
+        and a gross-slip cycle returns more work than it takes where |tan(phi)| < F (the energy
+        test of tests/test_admissible.py). The paper reading is flagged at the second, wider bound.
+        """
+        wr = self.wires
+        if not (self.model == "tc" and self.options.tc_reading == "paper"):
+            return np.zeros(wr.stick.size, dtype=bool)
+        return np.asarray(wr.compliant & (np.abs(wr.stick) < wr.relief * wr.gradient), dtype=bool)
+
+    @property
+    def admissible(self) -> bool:
+        """True when no wire creates energy or has a negative stiffness (docs/model.md §11)."""
+        return not bool(self.inadmissible_wires().any())
 
     def layer_first_slip(self) -> list[float]:
         """First gross-slip onset curvature of each helical layer 1 ... N [1/m]."""

@@ -36,6 +36,7 @@ EI_COLUMNS = (
     "ei_tangent_over_ei_max",
     "ei_secant_over_ei_max",
     "slipped_wire_fraction",
+    "admissible",
 )
 
 SHOW_COLUMNS = (
@@ -80,6 +81,8 @@ class Table:
     #: Warnings for people (the CLI prints them on stderr): results computed as the model
     #: defines them but outside its range of validity.
     notes: list[str] = field(default_factory=list)
+    #: Warnings that --quiet does not silence: a law that is not admissible (docs/model.md §11).
+    warnings: list[str] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         for name in self.columns:
@@ -117,6 +120,29 @@ def _law(cable: Cable, case: Case, options: ModelOptions) -> SectionLaw:
     return SectionLaw(cable, case.tension, case.mu, case.model, options)
 
 
+def admissibility_warning(law: SectionLaw, case: Case) -> str | None:
+    """The one warning every command gives for a case whose law is not admissible, else None."""
+    if law.admissible:
+        return None
+    bad = int(np.count_nonzero(law.inadmissible_wires()))
+    return (
+        f"warning: {case.model} at {case.tension_rts:.4g} RTS, mu = {case.mu:g}: the TC paper reading is not "
+        f"admissible: {bad} of {law.wires.stick.size} wires have |tan(phi)| below their Mindlin relief factor and "
+        "create energy in gross slip (negative stiffness below 2/3 of it; docs/model.md §11); the default "
+        "--tc-reading compatible is admissible"
+    )
+
+
+def admissibility_warnings(cable: Cable, cases: Sequence[Case], options: ModelOptions) -> list[str]:
+    """``admissibility_warning`` of every case: what each analysis command prints first."""
+    messages = []
+    for case in cases:
+        message = admissibility_warning(_law(cable, case, options), case)
+        if message is not None:
+            messages.append(message)
+    return messages
+
+
 def _keys(case: Case) -> dict[str, object]:
     return {"model": case.model, "tension_n": case.tension, "tension_rts": case.tension_rts, "mu": case.mu}
 
@@ -140,10 +166,10 @@ def ei_table(cable: Cable, cases: Sequence[Case], kappa: np.ndarray, options: Mo
                 )
         initial = law.initial_stiffness()
         if case.model == "tc" and initial < law.ei_min:
-            table.notes.append(
+            table.warnings.append(
                 f"warning: tc at {case.tension_rts:.4g} RTS: initial EI {initial:.6g} N m2 is below EI_min "
                 f"{law.ei_min:.6g} N m2; the TC {options.tc_reading} reading is outside its range at this low "
-                "tension (docs/model.md, 'Low tension'); consider --tc-reading compatible"
+                "tension (docs/model.md, 'Low tension'); the default --tc-reading compatible is not"
             )
         table.extend(
             **_keys(case),
@@ -156,6 +182,7 @@ def ei_table(cable: Cable, cases: Sequence[Case], kappa: np.ndarray, options: Mo
             ei_tangent_over_ei_max=res.ei_tangent / law.ei_max,
             ei_secant_over_ei_max=res.ei_secant / law.ei_max,
             slipped_wire_fraction=res.slipped_fraction,
+            admissible=law.admissible,
         )
     return table
 

@@ -185,11 +185,42 @@ def test_output_file_written(tmp_path: Path) -> None:
     assert len(rows(target.read_text(encoding="utf-8"))) == 5
 
 
+PAPER_ARGS = ("--tc-reading", "paper", "--slip-criterion", "local")
+
+
 def test_low_tension_paper_reading_warns_on_stderr() -> None:
-    code, out, err = run("ei", "cardinal", "--tension", "0.01", "--points", "3")
+    code, out, err = run("ei", "cardinal", "--tension", "0.01", "--points", "3", *PAPER_ARGS)
     assert code == 0
     assert "is below EI_min" in err and "--tc-reading compatible" in err
     assert len(rows(out)) == 3
+    assert {r["admissible"] for r in rows(out)} == {"false"}
+
+
+@pytest.mark.parametrize(
+    ("command", "extra"),
+    [
+        ("ei", ("--points", "3")),
+        ("show", ()),
+        ("loop", ("--amplitude", "0.01", "--cycles", "1", "--points-per-cycle", "8")),
+        ("damping", ("--amplitudes", "1e-3:1e-2:2", "--cycles", "2", "--points-per-cycle", "8")),
+        ("deflect", ("--length", "1", "--force", "100", "--steps", "2", "--elements", "4")),
+    ],
+)
+def test_paper_reading_is_flagged_inadmissible_by_every_command_even_when_quiet(
+    command: str, extra: tuple[str, ...]
+) -> None:
+    """The issue: where the paper reading is inadmissible every command says so the same way,
+    on stderr, not silenced by --quiet (Cardinal 26 % RTS: 16 of 60 wires, docs/model.md §11)."""
+    code, _, err = run(command, "cardinal", "--tension", "0.26", *PAPER_ARGS, *extra, "--quiet")
+    assert code == 0
+    assert err.count("the TC paper reading is not admissible: 16 of 60 wires") == 1
+
+
+def test_default_law_is_admissible_at_low_tension_and_says_nothing() -> None:
+    code, out, err = run("ei", "cardinal", "--tension", "0.01", "--points", "3")
+    assert code == 0
+    assert "warning" not in err
+    assert {r["admissible"] for r in rows(out)} == {"true"}
 
 
 @pytest.mark.parametrize(
@@ -310,7 +341,18 @@ LOOP_BAD = [
     (["--amplitude", "0"], "--amplitude = 0.0: outside the allowed range (0, inf) 1/m"),
     (["--amplitude", "0.01", "--points-per-cycle", "30"], "--points-per-cycle = 30: must be a multiple of 4"),
     (["--amplitude", "0.01", "--cycles", "0"], "--cycles = 0: outside the allowed range [1, inf)"),
-    (["--amplitude", "0.01", "--tc-reading", "compatible"], "hysteresis is defined for the paper reading only"),
+    (
+        ["--amplitude", "0.01", "--compliance-scale", "-1"],
+        "--compliance-scale = -1.0: outside the allowed range [0, 100]",
+    ),
+    (
+        ["--amplitude", "0.01", "--interface", "outer"],
+        "--interface = 'outer': allowed values are inner, both, projected",
+    ),
+    (
+        ["--amplitude", "0.01", "--tc-reading", "paper", "--compliance-scale", "2"],
+        "--compliance-scale = 2.0: applies to --tc-reading compatible only, not 'paper'",
+    ),
     ([], "give exactly one of --amplitude K or --history FILE"),
     (["--amplitude", "0.01", "--tension", "0.1,0.2"], None),
 ]
@@ -352,8 +394,9 @@ def test_damping_bad_amplitudes() -> None:
 def test_damping_negative_dissipation_is_an_analysis_failure(tmp_path: Path) -> None:
     target = tmp_path / "d.csv"
     code, out, err = run(
-        "damping", "petunia", "--tension", "0.05", "--mu", "1", "--amplitudes", "1e-3:1e-1:10", "-o", str(target)
-    )
+        "damping", "petunia", "--tension", "0.05", "--mu", "1", "--amplitudes", "1e-3:1e-1:10", "-o", str(target),
+        *PAPER_ARGS,
+    )  # fmt: skip
     assert code == 1
     assert out == ""
     assert "dissipates a negative energy" in err

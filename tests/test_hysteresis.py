@@ -6,9 +6,8 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from support import shipped_cable
+from support import LOCAL_OPTIONS, PAPER_OPTIONS, shipped_cable
 
-from cablebend.errors import InputError
 from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, masing_departure, run_history
 from cablebend.section import ModelOptions, SectionLaw
 from cablebend.tables import POINTS_PER_CYCLE
@@ -24,17 +23,21 @@ ENERGY_CONVERGENCE_RTOL = 1e-3
 MINDLIN_EXPONENT_ATOL = 0.1
 
 MODELS = [
-    ("sts", ModelOptions()),
+    ("sts", LOCAL_OPTIONS),
     ("sts", ModelOptions(slip_criterion="cumulative")),
+    ("tc", PAPER_OPTIONS),
     ("tc", ModelOptions()),
+    ("tc", ModelOptions(slip_criterion="local")),
 ]
-IDS = ["sts-local", "sts-cumulative", "tc"]
+IDS = ["sts-local", "sts-cumulative", "tc-paper", "tc-compatible", "tc-compatible-local"]
 
 
 def hysteresis(name: str = "cardinal", fraction: float = 0.26, mu: float = 0.5, model: str = "tc",
                options: ModelOptions | None = None) -> HysteresisLaw:  # fmt: skip
+    """The paper's models unless ``options`` says otherwise (PAPER_OPTIONS)."""
     cable = shipped_cable(name)
-    return HysteresisLaw(SectionLaw(cable, fraction * cable.rated_tensile_strength, mu, model, options))  # type: ignore[arg-type]
+    law = SectionLaw(cable, fraction * cable.rated_tensile_strength, mu, model, options or PAPER_OPTIONS)  # type: ignore[arg-type]
+    return HysteresisLaw(law)
 
 
 def cycles(law: HysteresisLaw, amplitudes: np.ndarray, count: int = 3, points: int = POINTS_PER_CYCLE):  # type: ignore[no-untyped-def]
@@ -191,13 +194,6 @@ def test_sections_are_independent_when_vectorised(model: str, options: ModelOpti
         assert np.allclose(together[:, j], alone, rtol=0.0, atol=ROUNDING_RTOL * np.abs(alone).max())
 
 
-def test_compatible_reading_has_no_hysteresis_law() -> None:
-    cable = shipped_cable("cardinal")
-    law = SectionLaw(cable, 39e3, 0.5, "tc", ModelOptions(tc_reading="compatible"))
-    with pytest.raises(InputError, match="paper reading only"):
-        HysteresisLaw(law)
-
-
 def test_frictionless_section_is_linear_ei_min() -> None:
     law = hysteresis(mu=0.0)
     path, result = cycles(law, np.array([0.01, 0.1]), count=2, points=40)
@@ -225,7 +221,7 @@ def test_property_any_history_is_finite_and_repeated_paths_dissipate(
 ) -> None:
     """Arbitrary histories: no NaN; a closed path (0 -> history -> 0) repeated shakes down to
     a cycle (pass 4 repeats pass 3; the first loading can take two passes to shake down).
-    For StS every wire then dissipates (work >= 0). For TC (paper reading) the dissipation
+    For StS and the compatible TC every wire then dissipates (work >= 0). For the TC paper reading the dissipation
     has no sign guarantee: see test_tc_paper_reading_negative_dissipation_comes_from_inverted_wires
     and docs/hysteresis.md, "Negative dissipation"; the commands refuse such loops (exit 1)."""
     model, options = MODELS[which]
@@ -248,7 +244,7 @@ def test_property_any_history_is_finite_and_repeated_paths_dissipate(
     assert np.all(np.isfinite(m))
     third, fourth = slice(2 * n, 3 * n + 1), slice(3 * n, 4 * n + 1)
     assert np.allclose(m[fourth], m[third], rtol=0.0, atol=1e-9 * np.abs(m).max() + 1e-12)
-    if model == "sts":
+    if model == "sts" or options.tc_reading == "compatible":
         terms = 0.5 * (delta[fourth][1:] + delta[fourth][:-1]) * np.diff(path[fourth])[:, None] * law.lever[None, :]
         work = np.sum(terms, axis=0)
         assert np.all(work >= -QUADRATURE_ATOL_REL * np.sum(np.abs(terms), axis=0) - 1e-12)

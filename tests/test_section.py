@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from support import shipped_cable
+from support import LOCAL_OPTIONS, PAPER_OPTIONS, shipped_cable
 
 from cablebend.contact import initial_tensions
 from cablebend.geometry import Cable
@@ -32,18 +32,20 @@ ONSET_WINDOW = 0.02
 
 GRID = log_grid(1e-5, 0.3, 121)
 MODELS = [
-    ("sts", ModelOptions()),
+    ("sts", LOCAL_OPTIONS),
     ("sts", ModelOptions(slip_criterion="cumulative")),
+    ("tc", PAPER_OPTIONS),
     ("tc", ModelOptions()),
-    ("tc", ModelOptions(tc_reading="compatible")),
+    ("tc", ModelOptions(slip_criterion="local")),
 ]
 
 
 def law_of(
     name: str, fraction: float, mu: float = 0.5, model: str = "tc", options: ModelOptions | None = None
 ) -> SectionLaw:
+    """The paper's models unless ``options`` says otherwise (PAPER_OPTIONS)."""
     cable = shipped_cable(name)
-    return SectionLaw(cable, fraction * cable.rated_tensile_strength, mu, model, options)  # type: ignore[arg-type]
+    return SectionLaw(cable, fraction * cable.rated_tensile_strength, mu, model, options or PAPER_OPTIONS)  # type: ignore[arg-type]
 
 
 def initial_ratio(name: str, fraction: float, mu: float = 0.5) -> float:
@@ -270,7 +272,7 @@ def test_tc_paper_tangent_can_drop_below_ei_min_before_a_wire_slips() -> None:
 def test_phase_changes_initial_ei_by_about_one_percent_of_ei_max() -> None:
     """Wire phase sensitivity (docs/model.md "Wire phase"): phi_0 = 0 vs pi/n, Cardinal 13 % RTS."""
     default = initial_ratio("cardinal", 0.13)
-    law = law_of("cardinal", 0.13, options=ModelOptions(phase=0.0))
+    law = law_of("cardinal", 0.13, options=replace(PAPER_OPTIONS, phase=0.0))
     shifted = law.initial_stiffness() / law.ei_max
     assert 0.005 < abs(shifted - default) < 0.02
 
@@ -376,5 +378,5 @@ def test_two_options_do_not_share_state() -> None:
     """Laws are independent objects: building one with other options leaves the first unchanged."""
     first = law_of("cardinal", 0.26)
     before = first.evaluate(GRID).moment.copy()
-    law_of("cardinal", 0.26, options=replace(ModelOptions(), pressure_form="literal"))
+    law_of("cardinal", 0.26, options=replace(PAPER_OPTIONS, pressure_form="literal"))
     assert np.array_equal(first.evaluate(GRID).moment, before)
