@@ -12,9 +12,10 @@ clamp at x = 0 (w = w' = 0); point load F at x = L; free end at L (default) or t
 continuing to a pin at L + L2. The mesh is graded towards the clamp, where the boundary layer
 is 1/lambda = sqrt(EI/H) long.
 
-Load control with Newton iterations on the bounded tangent max(dM/dkappa, EI_min) (the TC
-paper reading's true tangent dips below zero just before a wire slips, which would make the
-system indefinite), a backtracking line search, automatic bisection of the increment, and
+Load control with Newton iterations on the consistent tangent dM/dkappa; only where that makes
+the system indefinite, the bounded tangent max(dM/dkappa, EI_min) (the TC paper reading's true
+tangent dips below zero just before a wire slips; the admissible laws keep dM/dkappa in
+[EI_min, EI_max] and never need it: ``Beam.fallbacks`` counts), a backtracking line search, automatic bisection of the increment, and
 section states committed only at converged increments. A failure after the fallbacks raises
 AnalysisError naming the load step.
 """
@@ -228,6 +229,10 @@ class Beam:
         self.free = np.setdiff1d(np.arange(ndof), fixed)
         self.load_dof = 2 * mesh.load_node
         self._fixed: FloatArray | None = None
+        #: How often each fallback ran: ``bounded_tangent`` (the consistent tangent made the
+        #: system indefinite; only the TC paper reading's tangent can, docs/beam.md) and
+        #: ``fixed_stiffness`` (Newton did not converge in MAX_ITERATIONS).
+        self.fallbacks = {"bounded_tangent": 0, "fixed_stiffness": 0}
 
     # ------------------------------------------------------------------ kinematics
     def deflection_at_sections(self, w: FloatArray, slope: FloatArray) -> FloatArray:
@@ -288,6 +293,7 @@ class Beam:
         try:
             return self._iterate(u, state, moment_c, force, scale, fixed=False)
         except _NoConvergenceError:
+            self.fallbacks["fixed_stiffness"] += 1
             return self._iterate(u, state, moment_c, force, scale, fixed=True)
 
     def _iterate(
@@ -314,6 +320,7 @@ class Beam:
                 try:
                     np.linalg.cholesky(k)
                 except np.linalg.LinAlgError:
+                    self.fallbacks["bounded_tangent"] += 1
                     kappa = self.curvatures(trial_u)
                     k = self._stiffness(self._bounded_tangent(update, kappa_c, moment_c, kappa))[np.ix_(free, free)]
             try:

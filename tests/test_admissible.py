@@ -1,0 +1,329 @@
+"""The admissible section law (compatible TC with hysteresis, every criterion and interface).
+
+Validation sources: a discrete Iwan model written out here (independent of series.py), the
+Mindlin–Deresiewicz loop energy in closed form (Johnson, Contact Mechanics §7.4, generalised
+to the series element's capacities), the compatible linear solution of docs/model.md §6, the
+limits mu -> 0, lambda -> 0 (StS), H -> 0, and the published trend that the tangent reaches
+EI_min at large curvature (Papailiou 1997; Cloutier 2013; Foti & Martinelli 2016).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy import optimize
+from support import PAPER_OPTIONS, SHIPPED, shipped_cable
+
+from cablebend import series
+from cablebend.beam import Beam, make_mesh
+from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, run_history
+from cablebend.section import INTERFACES, ModelOptions, SectionLaw
+
+#: Sums of ~60 wire terms computed two ways in floating point.
+ROUNDING_RTOL = 1e-11
+#: The issue's bounds: wire energy >= -1e-12 of the section's peak M K; tangent within
+#: [EI_min, EI_max] to 1e-9 (relative to EI_max); energy balance within 1e-3.
+ENERGY_FLOOR_REL = 1e-12
+TANGENT_ATOL_REL = 1e-9
+BALANCE_RTOL = 1e-3
+#: Small-amplitude energy exponent of Mindlin micro-slip: 3 +- 0.05.
+EXPONENT_ATOL = 0.05
+#: 20 000 discrete Jenkins elements approximate the continuous Iwan density to ~1e-9 of the
+#: capacity (midpoint rule in w = sqrt(1 - s/u_s), second order; measured 6e-10).
+IWAN_ATOL = 1e-8
+#: Steps per leg of a random history: uniform, plus a geometric refinement towards both ends
+#: of the leg (down to 2^-GEOMETRIC of its length). The trapezoidal work underestimates a loop
+#: area by O(h^2) (concave loading, convex unloading branches); a curved stretch shorter than
+#: a step (a leg that rejoins a virgin curve just before it ends) needs the end refinement.
+SUBSTEPS = 24
+GEOMETRIC = 24
+
+
+def law_of(name: str, fraction: float, mu: float, options: ModelOptions | None = None) -> SectionLaw:
+    cable = shipped_cable(name)
+    return SectionLaw(cable, fraction * cable.rated_tensile_strength, mu, "tc", options or ModelOptions())
+
+
+# ----------------------------------------------------------------- the series element
+def discrete_iwan(path: np.ndarray, up: float, down: float, c: float, elements: int = 20000) -> np.ndarray:
+    """Force of a wire (unit stiffness in tension units) in series with a discrete Iwan model:
+    Jenkins elements with positive slip displacement s, negative r s (r = down / up), and the
+    Mindlin stiffness density k psi(s) = (K / (2 u_s)) (1 - s / u_s)^(-1/2), u_s = c up,
+    K = 3 / (2 c) (so that the linear contact compliance is (2/3) c). Solved by bisection on u."""
+    u_s, stiffness, ratio = c * up, 1.5 / c, down / up
+    w = (np.arange(elements) + 0.5) / elements  # w = sqrt(1 - s / u_s): k psi ds = K dw
+    s = u_s * (1.0 - w**2)
+    k = np.full(elements, stiffness / elements)
+    slider = np.zeros(elements)
+    u, out = 0.0, []
+    for t in path:
+        lo, hi = u - abs(t) - 10.0 * up, u + abs(t) + 10.0 * up
+        for _ in range(90):
+            mid = 0.5 * (lo + hi)
+            force = np.sum(k * np.clip(mid - slider, -ratio * s, s))
+            lo, hi = (lo, mid) if force + mid > t else (mid, hi)
+        u = 0.5 * (lo + hi)
+        elastic = np.clip(u - slider, -ratio * s, s)
+        slider = u - elastic
+        out.append(float(np.clip(np.sum(k * elastic), -down, up)))
+    return np.array(out)
+
+
+def drive(path: np.ndarray, up: float, down: float, c: float) -> np.ndarray:
+    state = series.rest_state(1, 1)
+    forces = []
+    for t in path:
+        d = np.array([[1 if t >= state.t[0, 0] else -1]])
+        f, _, state = series.step(state, np.array([[t]]), d, np.array([up]), np.array([down]), np.array([c]))
+        forces.append(float(f[0, 0]))
+    return np.array(forces)
+
+
+@pytest.mark.parametrize(("up", "down", "c"), [(1.0, 0.6, 0.8), (1.0, 1.0, 0.3), (0.4, 1.3, 2.0)])
+def test_series_element_equals_discrete_iwan_model(up: float, down: float, c: float) -> None:
+    """The closed form (virgin curves, Masing branches with L_up + L_down, memory, return to the
+    scaled mirror point, gross slip) against an Iwan model of parallel Jenkins elements."""
+    turns = [0.0, 1.2, -0.5, 0.9, 0.2, 0.6, -1.5, 2.5, -0.3, 1.0, -3.0, 0.1]
+    path = np.concatenate([np.linspace(a, b, 31)[1:] for a, b in zip(turns[:-1], turns[1:], strict=True)])
+    assert np.allclose(drive(path, up, down, c), discrete_iwan(path, up, down, c), rtol=0.0, atol=IWAN_ATOL)
+
+
+def test_series_element_is_exact_for_any_step_size() -> None:
+    turns = [0.0, 0.7, -0.2, 0.5, 0.1, 0.45, -1.4, 2.2]
+    fine = np.concatenate([np.linspace(a, b, 200)[1:] for a, b in zip(turns[:-1], turns[1:], strict=True)])
+    coarse = np.array(turns[1:])
+    ends = np.cumsum([199] * (len(turns) - 1)) - 1
+    assert np.allclose(drive(fine, 1.0, 0.7, 0.9)[ends], drive(coarse, 1.0, 0.7, 0.9), rtol=0.0, atol=1e-13)
+
+
+@given(tau=st.floats(min_value=0.0, max_value=10.0), c=st.floats(min_value=0.0, max_value=50.0))
+def test_branch_solve_inverts_tau_of_x(tau: float, c: float) -> None:
+    x, slope = series.solve_branch(np.array([tau]), np.array([c]))
+    if tau >= 1.0 + c:
+        assert x[0] == 1.0 and slope[0] == 0.0
+    else:
+        back = x[0] + c * float(series.mindlin_shape(x)[0])
+        assert abs(back - tau) <= 1e-12 * (1.0 + tau)
+        assert 0.0 <= slope[0] <= 1.0
+
+
+# ----------------------------------------------------------------- invariants
+def closed_history(corners: list[float]) -> np.ndarray:
+    points = np.concatenate([[0.0], corners, [0.0]])
+    ends = 2.0 ** -np.arange(1, GEOMETRIC + 1)
+    fractions = np.unique(np.concatenate([np.linspace(0.0, 1.0, SUBSTEPS, endpoint=False), ends, 1.0 - ends]))
+    fractions = fractions[fractions < 1.0]
+    legs = [points[i] + (points[i + 1] - points[i]) * fractions for i in range(points.size - 1)]
+    return np.concatenate([*legs, [0.0]])
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    name=st.sampled_from(SHIPPED),
+    fraction=st.floats(min_value=0.01, max_value=0.6),
+    mu=st.floats(min_value=0.0, max_value=1.5),
+    criterion=st.sampled_from(["cumulative", "local"]),
+    interface=st.sampled_from(INTERFACES),
+    corners=st.lists(st.floats(min_value=-0.4, max_value=0.4), min_size=1, max_size=8),
+)
+def test_property_every_wire_dissipates_and_tangent_stays_in_bounds(
+    name: str, fraction: float, mu: float, criterion: str, interface: str, corners: list[float]
+) -> None:
+    """Random closed curvature histories (started at rest, twice round): every wire's work
+    over each closed pass >= -1e-12 of the section's peak M K; the tangent in [EI_min, EI_max]
+    at every step; nothing non-finite."""
+    options = ModelOptions(slip_criterion=criterion, interface=interface)  # type: ignore[arg-type]
+    law = HysteresisLaw(law_of(name, fraction, mu, options))
+    one = closed_history(corners)
+    path = np.concatenate([one, one[1:]])
+    state = law.initial_state(1)
+    deltas, moments = [], []
+    for kappa in path:
+        update = law.update(state, np.array([kappa]))
+        state = update.state
+        assert np.all(np.isfinite(update.tangent)) and np.all(np.isfinite(update.moment))
+        assert law.ei_min * (1 - TANGENT_ATOL_REL) <= update.tangent[0] <= law.ei_max * (1 + TANGENT_ATOL_REL)
+        deltas.append(state.delta[0].copy())
+        moments.append(update.moment[0])
+    delta = np.array(deltas)
+    peak = float(np.max(np.abs(moments))) * float(np.max(np.abs(path)))
+    n = one.size - 1
+    for rows in (slice(0, n + 1), slice(n, 2 * n + 1)):
+        work = np.sum(
+            0.5 * (delta[rows][1:] + delta[rows][:-1]) * np.diff(path[rows])[:, None] * law.lever[None, :], axis=0
+        )
+        assert np.all(work >= -ENERGY_FLOOR_REL * peak)
+
+
+def md_loop_energy(span_t: np.ndarray, up: np.ndarray, down: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """Energy of a steady loop of imposed span ``span_t`` of the series element, in closed form
+    [N^2 per unit wire stiffness]: L = L_up + L_down, U = c L; branch span dt = dF + U g(dF/L);
+    W = U L [X g(X) - 2X + (6/5)(1 - (1 - X)^(5/3))] with X = dF/L (Mindlin–Deresiewicz;
+    Johnson 1985, Eq. (7.60) for L = 2 mu P), plus L (dt - L - U) beyond gross slip."""
+    out = np.zeros(span_t.size)
+    for j, (dt, cap, cc) in enumerate(zip(span_t, up + down, c, strict=True)):
+        if not np.isfinite(cap) or cap == 0.0 or dt == 0.0:
+            continue
+        u_cap = cc * cap
+        if dt >= cap + u_cap:
+            out[j] = u_cap * cap / 5.0 + cap * (dt - cap - u_cap)
+            continue
+        if cc == 0.0:
+            continue
+        df = optimize.brentq(
+            lambda f: f + u_cap * (1.0 - (1.0 - f / cap) ** (2.0 / 3.0)) - dt, 0.0, cap, xtol=1e-15 * cap
+        )  # noqa: B023
+        x = df / cap
+        g = 1.0 - (1.0 - x) ** (2.0 / 3.0)
+        if x < 1e-4:  # series of the bracket: X^3 / 27 + X^4 / 81 (cancellation otherwise)
+            bracket = x**3 / 27.0 + x**4 / 81.0
+        else:
+            bracket = x * g - 2.0 * x + 1.2 * (1.0 - (1.0 - x) ** (5.0 / 3.0))
+        out[j] = u_cap * cap * bracket
+    return out
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_energy_balance_loop_area_equals_contact_dissipation(name: str) -> None:
+    """Section loop area (cycle 2, trapezoidal, 2000 points) = sum over wires of the closed-form
+    Mindlin–Deresiewicz dissipation of their own contacts / (E A cos(beta)), at K = 1e-5 ... 0.3
+    (the moment is work-conjugate to the contact model: M dkappa = sum lever Delta T dkappa,
+    lever / S = 1 / (E A cos(beta)))."""
+    law = HysteresisLaw(law_of(name, 0.26, 0.5))
+    amplitudes = np.array([1e-5, 1e-4, 1e-3, 1e-2, 3e-2, 0.1, 0.3])
+    path = cycle_path(amplitudes, np.zeros(amplitudes.size), 2, 2000)
+    areas = loop_energy(run_history(law, path.kappa), path.closed[1])
+    stick = law.stick
+    c = np.zeros(stick.size)
+    c[law.idx] = law.c_series
+    with np.errstate(divide="ignore", invalid="ignore"):
+        per_tension = np.where(stick != 0.0, law.lever / stick, 0.0)
+    for area, amplitude in zip(areas, amplitudes, strict=True):
+        span = 2.0 * np.abs(stick) * amplitude
+        dissipation = float(np.sum(md_loop_energy(span, law.up, law.down, c) * per_tension))
+        assert area > 0.0
+        assert area == pytest.approx(dissipation, rel=BALANCE_RTOL)
+
+
+def test_small_amplitude_energy_grows_as_amplitude_cubed() -> None:
+    law = HysteresisLaw(law_of("cardinal", 0.26, 0.5))
+    amplitudes = np.array([1e-5, 1e-4])
+    path = cycle_path(amplitudes, np.zeros(2), 2, 400)
+    energy = loop_energy(run_history(law, path.kappa), path.closed[1])
+    exponent = math.log(energy[1] / energy[0]) / math.log(10.0)
+    assert exponent == pytest.approx(3.0, abs=EXPONENT_ATOL)
+
+
+def test_nested_loops_close_and_results_do_not_depend_on_the_step() -> None:
+    """0 -> K -> -K -> K, then an inner loop a -> b -> a: back at a the moment is the one on
+    arrival (Masing memory), and 4 or 40 steps per leg give the same states at the corners."""
+    law = HysteresisLaw(law_of("cardinal", 0.26, 0.5))
+    corners = [0.05, -0.05, 0.02, -0.01, 0.02, 0.05]
+    moments = []
+    for steps in (4, 40):
+        legs = [np.linspace(a, b, steps + 1)[1:] for a, b in zip([0.0, *corners[:-1]], corners, strict=True)]
+        path = np.concatenate([[0.0], *legs])
+        result = run_history(law, path[:, None])
+        moments.append(result.moment[np.arange(1, len(corners) + 1) * steps, 0])
+    coarse, fine = moments
+    assert np.allclose(coarse, fine, rtol=0.0, atol=ROUNDING_RTOL * np.abs(fine).max())
+    # corners 2 and 4 are the same point a = 0.02 reached before and after the inner loop
+    assert fine[4] == pytest.approx(fine[2], rel=ROUNDING_RTOL)
+
+
+# ----------------------------------------------------------------- limits and sources
+def test_linear_range_equals_the_compatible_closed_form() -> None:
+    """docs/model.md §6: EI(0) = EI_min + sum lever S / (1 + lambda k Delta phi), k Delta phi =
+    (2/3) E A sin(beta) Delta phi D / R (compliant wires) + the stick layer 1."""
+    for scale in (1.0, 4.6):
+        law = law_of("cardinal", 0.26, 0.5, ModelOptions(compliance_scale=scale))
+        w = law.wires
+        expected = law.ei_min + float(np.sum(w.lever * w.stick / (1.0 + scale * (2.0 / 3.0) * w.smear)))
+        assert law.initial_stiffness() == pytest.approx(expected, rel=ROUNDING_RTOL)
+
+
+def test_compliance_scale_zero_is_sts() -> None:
+    """lambda -> 0: rigid contacts, the compatible TC is StS with the same criterion exactly."""
+    kappa = np.geomspace(1e-5, 0.5, 200)
+    tc = law_of("petunia", 0.2, 0.6, ModelOptions(compliance_scale=0.0)).evaluate(kappa)
+    cable = shipped_cable("petunia")
+    sts = SectionLaw(cable, 0.2 * cable.rated_tensile_strength, 0.6, "sts").evaluate(kappa)
+    assert np.allclose(tc.moment, sts.moment, rtol=ROUNDING_RTOL, atol=0.0)
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_frictionless_and_tensionless_limits_give_ei_min(name: str) -> None:
+    kappa = np.geomspace(1e-4, 0.3, 20)
+    for law in (law_of(name, 0.26, 0.0), law_of(name, 1e-9, 0.5)):
+        assert np.allclose(law.evaluate(kappa).ei_tangent, law.ei_min, rtol=1e-6)
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_initial_stiffness_within_bounds_at_any_tension(name: str) -> None:
+    """The paper reading's EI(0) falls below EI_min, then 0, at low tension (docs/model.md §11);
+    the admissible law stays in [EI_min, EI_max] at 0.1 % ... 90 % RTS."""
+    for fraction in (0.001, 0.01, 0.05, 0.26, 0.6, 0.9):
+        law = law_of(name, fraction, 0.5)
+        assert law.ei_min < law.initial_stiffness() < law.ei_max
+        assert law.admissible
+
+
+def test_default_reaches_ei_min_at_large_curvature_cardinal() -> None:
+    """The issue: EI(0.5 1/m) of the default model within 1.5 EI_min, Cardinal 26 % RTS, mu 0.7
+    (bending tests: Papailiou 1997, Cloutier 2013, Foti & Martinelli 2016)."""
+    law = law_of("cardinal", 0.26, 0.7)
+    assert float(law.evaluate(np.array([0.5])).ei_tangent[0]) <= 1.5 * law.ei_min
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_interface_variants_are_ordered(name: str) -> None:
+    """More friction on the outer interface, later slip: projected <= inner <= both, at every
+    curvature, for moment and last slip."""
+    kappa = np.geomspace(1e-4, 1.0, 60)
+    laws = {i: law_of(name, 0.26, 0.5, ModelOptions(interface=i)) for i in INTERFACES}  # type: ignore[arg-type]
+    m = {i: law.evaluate(kappa).moment for i, law in laws.items()}
+    assert np.all(m["projected"] <= m["inner"] * (1 + ROUNDING_RTOL))
+    assert np.all(m["inner"] <= m["both"] * (1 + ROUNDING_RTOL))
+
+
+def test_paper_reading_inadmissible_wires_are_exactly_those_with_negative_work() -> None:
+    """The review's finding, reproduced: Cardinal 26 % RTS, mu 0.5, K = 0.1 1/m, paper reading:
+    the flagged wires (|tan phi| < F) and only those do negative work over a loop."""
+    cable = shipped_cable("cardinal")
+    section = SectionLaw(cable, 0.26 * cable.rated_tensile_strength, 0.5, "tc", PAPER_OPTIONS)
+    law = HysteresisLaw(section)
+    path = cycle_path(np.array([0.1]), np.zeros(1), 2, 800)
+    state = law.initial_state(1)
+    deltas = []
+    for kappa in path.kappa[:, 0]:
+        state = law.update(state, np.array([kappa])).state
+        deltas.append(state.delta[0].copy())
+    delta = np.array(deltas)
+    a, b = path.closed[-1]
+    dk = np.diff(path.kappa[a : b + 1, 0])[:, None]
+    work = np.sum(0.5 * (delta[a + 1 : b + 1] + delta[a:b]) * dk, axis=0) * law.lever
+    flagged = section.inadmissible_wires()
+    assert int(flagged.sum()) == 16
+    assert np.all(work[flagged] < 0.0)
+    assert np.all(work[~flagged] >= -1e-9 * np.abs(work).max())
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_beam_needs_no_bounded_tangent_with_the_default_law(name: str) -> None:
+    """docs/beam.md: the consistent tangent of the admissible law keeps the beam's stiffness
+    positive definite, so the bounded-tangent fallback never runs."""
+    section = law_of(name, 0.26, 0.5)
+    force = 6.0 * section.first_slip_curvature * section.ei_max / math.sqrt(section.ei_max / section.tension)
+    beam = Beam(
+        HysteresisLaw(section), section.tension, make_mesh(1.0, 12, math.sqrt(section.ei_min / section.tension))
+    )
+    forces = np.concatenate(
+        [np.linspace(0, force, 6), np.linspace(force, -force, 11)[1:], np.linspace(-force, force, 11)[1:]]
+    )
+    result = beam.run(forces)
+    assert np.all(np.isfinite(result.deflection))
+    assert beam.fallbacks["bounded_tangent"] == 0
