@@ -15,9 +15,9 @@ is 1/lambda = sqrt(EI/H) long.
 Load control with Newton iterations on the consistent tangent dM/dkappa; only where that makes
 the system indefinite, the bounded tangent max(dM/dkappa, EI_min) (the TC paper reading's true
 tangent dips below zero just before a wire slips; the admissible laws keep dM/dkappa in
-[EI_min, EI_max] and never need it: ``Beam.fallbacks`` counts), a backtracking line search, automatic bisection of the increment, and
-section states committed only at converged increments. A failure after the fallbacks raises
-AnalysisError naming the load step.
+[EI_min, EI_max] and never need it: ``Beam.fallbacks`` counts), a backtracking line search,
+automatic bisection of the increment, and section states committed only at converged
+increments. A failure after the fallbacks raises AnalysisError naming the load step.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """The admissible TC wire: an elastic wire in series with its contacts' Mindlin element.
 
 Pipeline stage 3/4 kernel, pure numpy, no I/O. Every quantity is a *tension* [N] so that one
-element serves every wire (docs/model.md §6, docs/hysteresis.md §7):
+element serves every wire (docs/model.md §6, docs/hysteresis.md §2):
 
 * t = S kappa — the stick increment the wire would carry if its contacts did not yield
   (TC paper Eq. (13)); S = E A R sin(phi) cos^2(beta) [N m];
@@ -16,7 +16,7 @@ L (the tension increment at gross slip, from the slip criterion) and c = u_s / L
 gross slip per unit capacity (c = lambda * E A sin(beta) Delta phi D / R: the linear range is
 the compatible solution f = t / (1 + (2/3) c), docs/model.md §6). Capacities differ in the two
 senses (L_up for f > 0, L_down for f < 0): the element is an Iwan model (parallel Jenkins
-elements with the Mindlin density of slip thresholds, docs/hysteresis.md §7) whose thresholds
+elements with the Mindlin density of slip thresholds, docs/hysteresis.md §2) whose thresholds
 are scaled per sense, and its exact closed form is
 
 * virgin curve in sense s: u = s c L_s g(|f| / L_s);

@@ -244,7 +244,7 @@ DAMPING_COLUMNS = (
 
 #: Default steps per full cycle of ``loop`` and ``damping``: the cheapest setting of the bench
 #: (docs/bench.md) that keeps the loop energy within the hysteresis issue's 0.1 % for every
-#: model and amplitude (worst measured 3.5e-4; docs/hysteresis.md §4).
+#: model and amplitude (worst measured 3.5e-4; docs/hysteresis.md §5).
 POINTS_PER_CYCLE = 200
 
 

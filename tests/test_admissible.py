@@ -9,6 +9,7 @@ EI_min at large curvature (Papailiou 1997; Cloutier 2013; Foti & Martinelli 2016
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -88,13 +89,13 @@ def test_series_element_equals_discrete_iwan_model(up: float, down: float, c: fl
     """The closed form (virgin curves, Masing branches with L_up + L_down, memory, return to the
     scaled mirror point, gross slip) against an Iwan model of parallel Jenkins elements."""
     turns = [0.0, 1.2, -0.5, 0.9, 0.2, 0.6, -1.5, 2.5, -0.3, 1.0, -3.0, 0.1]
-    path = np.concatenate([np.linspace(a, b, 31)[1:] for a, b in zip(turns[:-1], turns[1:], strict=True)])
+    path = np.concatenate([np.linspace(a, b, 31)[1:] for a, b in itertools.pairwise(turns)])
     assert np.allclose(drive(path, up, down, c), discrete_iwan(path, up, down, c), rtol=0.0, atol=IWAN_ATOL)
 
 
 def test_series_element_is_exact_for_any_step_size() -> None:
     turns = [0.0, 0.7, -0.2, 0.5, 0.1, 0.45, -1.4, 2.2]
-    fine = np.concatenate([np.linspace(a, b, 200)[1:] for a, b in zip(turns[:-1], turns[1:], strict=True)])
+    fine = np.concatenate([np.linspace(a, b, 200)[1:] for a, b in itertools.pairwise(turns)])
     coarse = np.array(turns[1:])
     ends = np.cumsum([199] * (len(turns) - 1)) - 1
     assert np.allclose(drive(fine, 1.0, 0.7, 0.9)[ends], drive(coarse, 1.0, 0.7, 0.9), rtol=0.0, atol=1e-13)
@@ -174,9 +175,11 @@ def md_loop_energy(span_t: np.ndarray, up: np.ndarray, down: np.ndarray, c: np.n
             continue
         if cc == 0.0:
             continue
-        df = optimize.brentq(
-            lambda f: f + u_cap * (1.0 - (1.0 - f / cap) ** (2.0 / 3.0)) - dt, 0.0, cap, xtol=1e-15 * cap
-        )  # noqa: B023
+
+        def residual(f: float, u_cap: float = u_cap, cap: float = cap, dt: float = dt) -> float:
+            return f + u_cap * (1.0 - (1.0 - f / cap) ** (2.0 / 3.0)) - dt
+
+        df = optimize.brentq(residual, 0.0, cap, xtol=1e-15 * cap)
         x = df / cap
         g = 1.0 - (1.0 - x) ** (2.0 / 3.0)
         if x < 1e-4:  # series of the bracket: X^3 / 27 + X^4 / 81 (cancellation otherwise)
@@ -244,6 +247,31 @@ def test_linear_range_equals_the_compatible_closed_form() -> None:
         w = law.wires
         expected = law.ei_min + float(np.sum(w.lever * w.stick / (1.0 + scale * (2.0 / 3.0) * w.smear)))
         assert law.initial_stiffness() == pytest.approx(expected, rel=ROUNDING_RTOL)
+
+
+#: docs/model.md §13: the least-squares lambda on Cardinal 13/40 % and Petunia 18/28 %.
+CALIBRATED_SCALE = 4.60
+
+
+@pytest.mark.parametrize(
+    ("name", "fraction", "quoted", "tolerance"),
+    [
+        ("cardinal", 0.13, 0.68, 0.03),
+        ("cardinal", 0.40, 0.80, 0.03),
+        ("petunia", 0.18, 0.55, 0.03),
+        ("petunia", 0.28, 0.61, 0.03),
+        ("s32", 0.17, 0.75, 0.05),
+        ("s32", 0.34, 0.82, 0.05),
+    ],
+)
+def test_calibrated_compliance_scale_reproduces_paper_initial_ei(
+    name: str, fraction: float, quoted: float, tolerance: float
+) -> None:
+    """TC paper, "Numerical results": initial EI/EI_max, reproduced by the admissible law with
+    lambda = 4.60 (fitted on Cardinal and Petunia; S32 is the check). Bands as for the paper
+    reading (tests/test_section.py): ±0.03, S32 ±0.05 (its RTS and R_cY are assumptions)."""
+    law = law_of(name, fraction, 0.5, ModelOptions(compliance_scale=CALIBRATED_SCALE))
+    assert law.initial_stiffness() / law.ei_max == pytest.approx(quoted, abs=tolerance)
 
 
 def test_compliance_scale_zero_is_sts() -> None:

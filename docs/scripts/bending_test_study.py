@@ -1,7 +1,7 @@
 """A Fig.-7-like study of Papailiou's bending test (docs/beam.md, "Study").
 
-Cardinal at 13 / 26 / 40 % RTS, load at L = 1 m and 2.65 m, free end, StS (both criteria) and
-TC, and the constant-EI bounds. The load amplitude puts the clamp well into slip: F is the
+Cardinal at 13 / 26 / 40 % RTS, load at L = 1 m and 2.65 m, free end, StS (both criteria),
+TC (paper reading and the default compatible one), and the constant-EI bounds. The load amplitude puts the clamp well into slip: F is the
 force whose constant-EI_max clamp curvature is 5 x the first-slip curvature. Cycle 2 (stable)
 gives the average slope (F_max - F_min)/(w_max - w_min) and the loop area.
 
@@ -19,9 +19,10 @@ from cablebend.section import ModelOptions, SectionLaw
 from cablebend.tables import beam_section
 
 MODELS = [
-    ("StS local", "sts", ModelOptions()),
+    ("StS local", "sts", ModelOptions(slip_criterion="local")),
     ("StS cumulative", "sts", ModelOptions(slip_criterion="cumulative")),
-    ("TC", "tc", ModelOptions()),
+    ("TC paper", "tc", ModelOptions(tc_reading="paper", slip_criterion="local")),
+    ("TC compatible (default)", "tc", ModelOptions()),
     ("EI_max", "ei-max", ModelOptions()),
     ("EI_min", "ei-min", ModelOptions()),
 ]

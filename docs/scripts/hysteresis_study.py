@@ -12,9 +12,10 @@ from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, masing_
 from cablebend.section import ModelOptions, SectionLaw
 
 MODELS = [
-    ("StS local", "sts", ModelOptions()),
+    ("StS local", "sts", ModelOptions(slip_criterion="local")),
     ("StS cumulative", "sts", ModelOptions(slip_criterion="cumulative")),
-    ("TC paper", "tc", ModelOptions()),
+    ("TC paper", "tc", ModelOptions(tc_reading="paper", slip_criterion="local")),
+    ("TC compatible (default)", "tc", ModelOptions()),
 ]
 AMPLITUDES = np.array([1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3])
 
@@ -62,11 +63,11 @@ def main() -> None:
         print(f"{label}: " + ", ".join(f"K={a:g}: {v:.2e}" for a, v in zip(AMPLITUDES, out, strict=True)))
     print()
     print("## Small amplitude: fitted exponent of E ~ K^n over 1e-5 ... 1e-4 (TC; StS has E = 0 there)")
-    law = law_for("tc", ModelOptions())
     small = np.geomspace(1e-5, 1e-4, 6)
-    e = energies(law, small, 800)[-1]
-    slope = np.polyfit(np.log(small), np.log(e), 1)[0]
-    print(f"TC exponent {slope:.4f}; energies " + ", ".join(f"{v:.3e}" for v in e))
+    for label, model, options in MODELS[2:]:
+        e = energies(law_for(model, options), small, 800)[-1]
+        slope = np.polyfit(np.log(small), np.log(e), 1)[0]
+        print(f"{label} exponent {slope:.4f}; energies " + ", ".join(f"{v:.3e}" for v in e))
 
 
 if __name__ == "__main__":

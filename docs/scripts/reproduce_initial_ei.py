@@ -28,17 +28,39 @@ QUOTED = [
     ("s32", 0.34, 0.82),
 ]
 
-DEFAULT = ModelOptions()
+#: The paper's model: its TC reading and its slip criterion (Eq. (12)); not the default law.
+DEFAULT = ModelOptions(tc_reading="paper", slip_criterion="local")
+#: The admissible default law (compatible reading), as derived and with the calibrated lambda.
+COMPATIBLE = ModelOptions()
 READINGS: list[tuple[str, ModelOptions]] = [
-    ("**default**: paper reading, balance pressure, one-body, approx b/a, yield", DEFAULT),
+    ("**paper reading** (`--tc-reading paper`): balance pressure, one-body, approx b/a, yield", DEFAULT),
     ("pressure form (12) (`--pressure-form slip`)", replace(DEFAULT, pressure_form="slip")),
     ("pressure form (6) as printed (`--pressure-form literal`)", replace(DEFAULT, pressure_form="literal")),
     ("exact Hertz b/a (`--ellipticity exact`)", replace(DEFAULT, ellipticity="exact")),
     ("two-body Mindlin (`--mindlin two-body`)", replace(DEFAULT, mindlin="two-body")),
     ("no bearing yield (`--no-bearing-yield`)", replace(DEFAULT, bearing_yield=False)),
-    ("compatible reading (`--tc-reading compatible`)", replace(DEFAULT, tc_reading="compatible")),
+    ("**default** compatible reading, lambda = 1 (physics as derived)", COMPATIBLE),
+    ("compatible, calibrated lambda = {:.2f} (`--compliance-scale`)", COMPATIBLE),
+    ("compatible, two-body Mindlin, lambda = 1", replace(COMPATIBLE, mindlin="two-body")),
     ("phase phi_0 = 0 (`--phase-deg 0`)", replace(DEFAULT, phase=0.0)),
 ]
+
+
+def calibrate(mindlin: str = "one-body") -> float:
+    """lambda that best reproduces the quoted Cardinal and Petunia values (least squares) [-].
+
+    A calibration of the compliance scale of the compatible reading, not physics: S32 is the
+    check (docs/model.md §13).
+    """
+    from scipy import optimize
+
+    fit = [(n, t, q) for n, t, q in QUOTED if q is not None and n != "s32"]
+
+    def misfit(lam: float) -> float:
+        opts = replace(COMPATIBLE, compliance_scale=lam, mindlin=mindlin)  # type: ignore[arg-type]
+        return sum((initial_ratio(n, t, opts) - q) ** 2 for n, t, q in fit)
+
+    return float(optimize.minimize_scalar(misfit, bounds=(0.1, 20.0), method="bounded", options={"xatol": 1e-6}).x)
 
 
 def initial_ratio(name: str, fraction: float, options: ModelOptions, mu: float = 0.5) -> float:
@@ -86,7 +108,21 @@ def main() -> None:
         + " | ".join("0.68–0.80" if q is None else f"{q:.2f}" for _, _, q in QUOTED)
         + " | ±0.03 | ±0.05 |"
     )
-    rows = [(label, [initial_ratio(n, t, opts) for n, t, _ in QUOTED]) for label, opts in READINGS]
+    lam = calibrate()
+    lam_two = calibrate("two-body")
+    readings = [
+        (label.format(lam), replace(opts, compliance_scale=lam) if "calibrated" in label else opts)
+        for label, opts in READINGS
+    ]
+    after = next(i for i, (label, _) in enumerate(readings) if label.startswith("compatible, two-body")) + 1
+    readings.insert(
+        after,
+        (
+            f"compatible, two-body Mindlin, calibrated lambda = {lam_two:.2f}",
+            replace(COMPATIBLE, mindlin="two-body", compliance_scale=lam_two),
+        ),
+    )
+    rows = [(label, [initial_ratio(n, t, opts) for n, t, _ in QUOTED]) for label, opts in readings]
     rows.append(("phase-averaged phi_0 (24 phases)", [phase_averaged(n, t) for n, t, _ in QUOTED]))
     for label, values in rows:
         dev_cp = max(abs(v - q) for v, (n, _, q) in zip(values, QUOTED, strict=True) if q is not None and n != "s32")
