@@ -148,7 +148,7 @@ def deflect_scene(model: str, quick: bool) -> list[Run]:
 
 
 def model_level_scene() -> list[Run]:
-    """The model level against TC, the paper's model (default discretisation)."""
+    """The model level against TC, the default (admissible) law (default discretisation)."""
     truth = _deflect("tc", ELEMENTS, STEPS)
     runs = []
     for model in ("ei-max", "ei-min", "sts", "tc"):

@@ -355,3 +355,28 @@ def test_beam_needs_no_bounded_tangent_with_the_default_law(name: str) -> None:
     result = beam.run(forces)
     assert np.all(np.isfinite(result.deflection))
     assert beam.fallbacks["bounded_tangent"] == 0
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_default_model_runs_loop_damping_and_deflect_everywhere(name: str) -> None:
+    """The issue: loop, damping and deflect with the default model at 1, 5, 13, 26, 40 % RTS
+    and mu 0.1 ... 1.0 on every shipped cable: nothing refused, energy >= 0 (the paper reading
+    was refused, exit 1, at low tension or high mu: docs/hysteresis.md §7)."""
+    from cablebend.cases import build_cases
+    from cablebend.tables import damping_table, deflect_tables, loop_tables
+
+    cable = shipped_cable(name)
+    rts = cable.rated_tensile_strength
+    cases = build_cases(["tc"], [(f * rts, f) for f in (0.01, 0.05, 0.13, 0.26, 0.40)], [0.1, 0.5, 1.0])
+    options = ModelOptions()
+    _, energy = loop_tables(cable, cases, options, 0.05, 0.0, 2, 40)
+    assert min(energy.data["energy_j_per_m"]) > 0.0  # type: ignore[type-var]
+    damping = damping_table(cable, cases, options, np.geomspace(1e-4, 0.3, 5), 2, 40)
+    assert min(damping.data["energy_j_per_m"]) > 0.0  # type: ignore[type-var]
+    from cablebend.beam import load_path
+
+    ends = [case for case in cases if case.mu != 0.5]  # the beam is the expensive scene
+    deflect, _, summary = deflect_tables(cable, ends, "tc", options, 1.0, 0.005 * rts, 1, None, 6, 3)
+    assert len(deflect.data["deflection_m"]) == len(ends) * load_path(1.0, 1, 3).force.size
+    assert all(math.isfinite(float(w)) for w in deflect.data["deflection_m"])  # type: ignore[arg-type]
+    assert not any("negative" in line for line in summary.lines)
