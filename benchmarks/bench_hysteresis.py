@@ -91,9 +91,16 @@ def main() -> None:
     fast = best_of(3, lambda: law.update(state, target))
     law_r, state_r, target_r = prepared("tc", TC_REFERENCE_SECTIONS)
 
+    def rows(value: object, i: int) -> object:
+        if value is None:
+            return None
+        if isinstance(value, np.ndarray):
+            return value[i : i + 1]
+        return type(value)(**{k: rows(v, i) for k, v in value.__dict__.items()})  # a nested state
+
     def per_section() -> None:
         for i in range(TC_REFERENCE_SECTIONS):
-            single = SectionState(**{k: None if v is None else v[i : i + 1] for k, v in state_r.__dict__.items()})
+            single = SectionState(**{k: rows(v, i) for k, v in state_r.__dict__.items()})
             law_r.update(single, target_r[i : i + 1])
 
     slow = best_of(1, per_section) / TC_REFERENCE_SECTIONS

@@ -11,7 +11,7 @@ Scenes (Cardinal, 26 % RTS, mu = 0.5):
   at 5 x first slip); knobs ``elements``, ``grading``, ``steps``, ``newton_rtol`` and the
   model level (``ei-max``, ``ei-min``, ``sts`` against TC); error: the largest relative error of
   the peak deflection, the loop area and the peak clamp moment against a fine run of the same
-  model (for the model level: against TC, the paper's model).
+  model (for the model level: against TC, the default admissible law).
 
 Every run records its wall time; the Pareto front (no other run of the scene both faster and
 more accurate) is marked. No printing: :func:`run_bench` returns rows.

@@ -265,17 +265,22 @@ def _finite(values: np.ndarray, case: Case, what: str) -> None:
         )
 
 
-def _check_energy(energy: np.ndarray, amplitudes: np.ndarray, case: Case) -> None:
+def _check_energy(energy: np.ndarray, amplitudes: np.ndarray, case: Case, options: ModelOptions) -> None:
     """A closed loop must dissipate (E >= 0); raises AnalysisError naming the first offender."""
     bad = energy < 0.0
     if bad.any():
         i = int(np.argmax(bad))
+        if case.model == "tc" and options.tc_reading == "paper":
+            why = (
+                "in the TC paper reading, wires whose Mindlin relief exceeds their stick increment "
+                "generate energy in gross slip (docs/hysteresis.md, 'Negative dissipation'); use the default "
+                "--tc-reading compatible, --model sts, a lower --mu, a higher --tension or a smaller amplitude"
+            )
+        else:
+            why = "this law is admissible and must not do this: report the conductor file and the command"
         raise AnalysisError(
             f"{case.model} at {case.tension_rts:.4g} RTS, mu = {case.mu:g}: the loop at amplitude "
-            f"{float(amplitudes[i]):g} 1/m dissipates a negative energy ({float(energy[i]):.4g} J/m): "
-            "in the TC paper reading, wires whose Mindlin relief exceeds their stick increment "
-            "generate energy in gross slip (docs/hysteresis.md, 'Negative dissipation'); use "
-            "--model sts, a lower --mu, a higher --tension or a smaller amplitude"
+            f"{float(amplitudes[i]):g} 1/m dissipates a negative energy ({float(energy[i]):.4g} J/m): {why}"
         )
 
 
@@ -336,7 +341,7 @@ def loop_tables(
         )
         for number, rows in enumerate(closed, start=1):
             e = float(loop_energy(result, rows)[0])
-            _check_energy(np.array([e]), np.array([amplitude]), case)
+            _check_energy(np.array([e]), np.array([amplitude]), case, options)
             peak = float(np.max(result.moment[rows[0] : rows[1] + 1, 0]))
             energy.extend(
                 **_keys(case),
@@ -379,7 +384,7 @@ def damping_table(
             )
         last = loop_energy(result, path.closed[-1])
         before = loop_energy(result, path.closed[-2])
-        _check_energy(last, amplitudes, case)
+        _check_energy(last, amplitudes, case, options)
         with np.errstate(divide="ignore", invalid="ignore"):
             change = np.where(before > 0.0, np.abs(last / before - 1.0), 0.0)
         table.extend(
@@ -525,10 +530,16 @@ def deflect_tables(
             )
         areas = [loop_area(result.force, result.deflection, rows) for rows in path.closed]
         if areas and min(areas) < 0.0:
+            paper = model == "tc" and options.tc_reading == "paper"
+            why = (
+                "the TC paper reading generates energy here (docs/hysteresis.md, 'Negative dissipation'); use the "
+                "default --tc-reading compatible, --model sts, a lower --mu or a higher --tension"
+                if paper
+                else "this law is admissible and must not do this: report the conductor file and the command"
+            )
             raise AnalysisError(
                 f"{model} at {case.tension_rts:.4g} RTS, mu = {case.mu:g}: negative load-deflection loop area "
-                f"({min(areas):.4g} J); the TC paper reading generates energy here (docs/hysteresis.md, "
-                "'Negative dissipation'); use --model sts, a lower --mu or a higher --tension"
+                f"({min(areas):.4g} J); {why}"
             )
         if model == "sts" and result.full_stick_sections >= 0:
             summary.lines.append(

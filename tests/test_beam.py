@@ -113,8 +113,13 @@ def test_sts_below_first_slip_equals_ei_max() -> None:
 
 @pytest.mark.parametrize(
     ("model", "options"),
-    [("sts", ModelOptions()), ("sts", ModelOptions(slip_criterion="cumulative")), ("tc", ModelOptions())],
-    ids=["sts-local", "sts-cumulative", "tc"],
+    [
+        ("sts", ModelOptions(slip_criterion="local")),
+        ("sts", ModelOptions(slip_criterion="cumulative")),
+        ("tc", ModelOptions(tc_reading="paper", slip_criterion="local")),
+        ("tc", ModelOptions()),
+    ],
+    ids=["sts-local", "sts-cumulative", "tc-paper", "tc-compatible"],
 )
 def test_loop_area_equals_section_dissipation_and_loops_stabilise(model: str, options: ModelOptions) -> None:
     force = slip_force()

@@ -400,7 +400,7 @@ def test_damping_negative_dissipation_is_an_analysis_failure(tmp_path: Path) -> 
     assert code == 1
     assert out == ""
     assert "dissipates a negative energy" in err
-    assert "use --model sts" in err
+    assert "use the default --tc-reading compatible, --model sts" in err
     assert not target.exists()
 
 

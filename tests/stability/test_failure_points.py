@@ -27,8 +27,8 @@ from cablebend.geometry import Cable, Layer, touching_lay_radii
 from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, run_history
 from cablebend.section import ModelOptions, SectionLaw
 
-MODELS = [("sts", ModelOptions()), ("sts", ModelOptions(slip_criterion="cumulative")), ("tc", ModelOptions()),
-          ("tc", ModelOptions(tc_reading="compatible"))]  # fmt: skip
+MODELS = [("sts", ModelOptions(slip_criterion="local")), ("sts", ModelOptions(slip_criterion="cumulative")),
+          ("tc", ModelOptions(tc_reading="paper", slip_criterion="local")), ("tc", ModelOptions())]  # fmt: skip
 IDS = ["sts-local", "sts-cumulative", "tc-paper", "tc-compatible"]
 runner = CliRunner()
 
