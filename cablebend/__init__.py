@@ -11,7 +11,16 @@ Library API (imported lazily, so the command line starts fast)::
 from __future__ import annotations
 
 import importlib
+import os
 from typing import Any
+
+# One BLAS / OpenMP thread: cablebend's problems are small (banded beam solves, per-section
+# vectorised updates), and a BLAS that starts one thread per core makes every run depend on
+# the machine's load (issue 10: deflect 17.7 s median, 1.4-55 s, against 1.2 s on a busy
+# 2-core machine). Set before numpy is first imported; an explicit setting by the user wins.
+# A program that imported numpy before cablebend keeps its own thread pool.
+for _name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS"):
+    os.environ.setdefault(_name, "1")
 
 __version__ = "0.1.0"
 

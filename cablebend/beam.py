@@ -50,6 +50,13 @@ MAX_BISECTIONS = 8
 LINE_SEARCH_GROWTH = 10.0
 #: Relative rounding floor of a loop-area sum (see hysteresis.ENERGY_ROUNDING) [-].
 AREA_ROUNDING = 1e-9
+#: Residual round-off floor: this many machine epsilons of the summed |nodal force terms| (a
+#: worst-case bound: measured residuals at the floor are 0.003-0.004 of it).
+ROUNDING_FACTOR = 1.0
+#: A Newton correction below this fraction of max |u| is at round-off level.
+CORRECTION_RTOL = 1e-10
+#: Half-bandwidth of the stiffness matrix (Hermite elements: 2 dofs per node, 4 per element).
+BANDWIDTH = 3
 #: Iterations of the fixed-stiffness fallback (linear convergence, but it needs no tangent).
 FIXED_ITERATIONS = 300
 
@@ -118,17 +125,26 @@ def graded_nodes(length: float, elements: int, first: float) -> FloatArray:
         raise ValueError("elements >= 1")
     if first >= length / elements:
         return np.linspace(0.0, length, elements + 1)
+
+    def first_of(g: float) -> float:
+        """First element of the geometric mesh of ratio g: length (g - 1) / (g^N - 1) [m];
+        g^N through exp(N log g), so that fine meshes do not overflow (it tends to 0)."""
+        with np.errstate(over="ignore"):
+            return float(length * (g - 1.0) / np.expm1(elements * np.log(g)))
+
     lo, hi = 1.0 + 1e-12, 2.0
-    while length * (hi - 1.0) / (hi**elements - 1.0) > first:
+    while first_of(hi) > first:
         hi *= 2.0
     for _ in range(200):
         g = 0.5 * (lo + hi)
-        if length * (g - 1.0) / (g**elements - 1.0) > first:
+        if first_of(g) > first:
             lo = g
         else:
             hi = g
     g = 0.5 * (lo + hi)
-    return np.asarray(length * (g ** np.arange(elements + 1) - 1.0) / (g**elements - 1.0), dtype=np.float64)
+    with np.errstate(over="ignore"):
+        scale = np.expm1(np.arange(elements + 1) * np.log(g)) / np.expm1(elements * np.log(g))
+    return np.asarray(length * scale, dtype=np.float64)
 
 
 def make_mesh(length: float, elements: int, boundary_layer: float, span_beyond: float | None = None,
@@ -211,24 +227,30 @@ class Beam:
             [2 * np.arange(ne), 2 * np.arange(ne) + 1, 2 * np.arange(ne) + 2, 2 * np.arange(ne) + 3], axis=1
         )
         ndof = 2 * self.nodes
-        kg = np.zeros((ndof, ndof))
-        for e in range(ne):
-            he = h[e]
-            local = (self.tension / (30.0 * he)) * np.array(
-                [
-                    [36.0, 3.0 * he, -36.0, 3.0 * he],
-                    [3.0 * he, 4.0 * he * he, -3.0 * he, -he * he],
-                    [-36.0, -3.0 * he, 36.0, -3.0 * he],
-                    [3.0 * he, -he * he, -3.0 * he, 4.0 * he * he],
-                ]
-            )
-            idx = self.dofs[e]
-            kg[np.ix_(idx, idx)] += local
-        self.kg = kg
+        self.ndof = ndof
+        # Geometric stiffness of H per element (Hermite cubics; the tension keeps its direction).
+        he = h[:, None, None]
+        unit = np.array(
+            [[36.0, 3.0, -36.0, 3.0], [3.0, 4.0, -3.0, -1.0], [-36.0, -3.0, 36.0, -3.0], [3.0, -1.0, -3.0, 4.0]]
+        )
+        powers = np.array([[0, 1, 0, 1], [1, 2, 1, 2], [0, 1, 0, 1], [1, 2, 1, 2]])
+        self.kg_e = (self.tension / (30.0 * he)) * unit[None, :, :] * he ** powers[None, :, :]
         fixed = [0, 1] + ([2 * (self.nodes - 1)] if mesh.pinned_end else [])
         self.free = np.setdiff1d(np.arange(ndof), fixed)
         self.load_dof = 2 * mesh.load_node
+        # Banded storage of the free-dof stiffness (symmetric, upper form of LAPACK/scipy's
+        # cholesky_banded): half-bandwidth 3 (each element couples 4 consecutive dofs).
+        reduced = np.full(ndof, -1)
+        reduced[self.free] = np.arange(self.free.size)
+        r = reduced[self.dofs][:, :, None]
+        c = reduced[self.dofs][:, None, :]
+        self._band_keep = np.broadcast_to((r >= 0) & (c >= 0) & (r <= c), (ne, 4, 4))
+        rr = np.broadcast_to(r, (ne, 4, 4))[self._band_keep]
+        cc = np.broadcast_to(c, (ne, 4, 4))[self._band_keep]
+        self._band_flat = (BANDWIDTH + rr - cc) * self.free.size + cc
         self._fixed: FloatArray | None = None
+        #: Banded stiffness at EI_max and its Cholesky factor, computed once (fixed-stiffness
+        #: iteration) [N/m].
         #: How often each fallback ran: ``bounded_tangent`` (the consistent tangent made the
         #: system indefinite; only the TC paper reading's tangent can, docs/beam.md) and
         #: ``fixed_stiffness`` (Newton did not converge in MAX_ITERATIONS).
@@ -253,25 +275,59 @@ class Beam:
         """Internal nodal forces: bending ∫ B^T M dx plus the geometric term K_g u [N]."""
         ne = self.h.size
         fe = np.einsum("eqk,eq->ek", self.b, (self.weights * moment).reshape(ne, 3))
-        f = self.kg @ u
-        np.add.at(f, self.dofs, fe)
-        return f
+        fe = fe + np.einsum("ekl,el->ek", self.kg_e, u[self.dofs])
+        return np.asarray(np.bincount(self.dofs.ravel(), weights=fe.ravel(), minlength=self.ndof), dtype=np.float64)
 
-    def _stiffness(self, tangent: FloatArray) -> FloatArray:
-        """Tangent stiffness ∫ B^T EI_t B dx + K_g [N/m]."""
+    def _residual(
+        self, moment: FloatArray, tangent: FloatArray, u: FloatArray, ext: FloatArray
+    ) -> tuple[FloatArray, float]:
+        """Free-dof residual [N] and its round-off floor: ROUNDING_FACTOR x eps x the norm of
+        the summed |terms| of every nodal force, the curvature's own cancellation
+        (kappa = B u, |B| |u| >> |kappa| on small elements) carried through the tangent. On fine
+        meshes the clamp rows sum terms of order EI/h^3 u that cancel; the residual then stalls
+        above 1e-7 of the load (1e-5 at 2000 elements, 3e-3 at 10 000, measured), where no
+        iteration can reduce it further."""
         ne = self.h.size
-        ke = np.einsum("eqk,eq,eql->ekl", self.b, (self.weights * tangent).reshape(ne, 3), self.b)
-        k = self.kg.copy()
+        bend = np.einsum("eqk,eq->ek", self.b, (self.weights * moment).reshape(ne, 3))
+        geo = np.einsum("ekl,el->ek", self.kg_e, u[self.dofs])
+        spread = np.einsum("eqk,ek->eq", np.abs(self.b), np.abs(u[self.dofs])).ravel()
+        moment_size = np.abs(moment) + np.abs(tangent) * spread
+        size = np.einsum("eqk,eq->ek", np.abs(self.b), (self.weights * moment_size).reshape(ne, 3))
+        size = size + np.einsum("ekl,el->ek", np.abs(self.kg_e), np.abs(u[self.dofs]))
+        flat = self.dofs.ravel()
+        f = np.bincount(flat, weights=(bend + geo).ravel(), minlength=self.ndof)
+        total = np.bincount(flat, weights=size.ravel(), minlength=self.ndof) + np.abs(ext)
+        floor = ROUNDING_FACTOR * float(np.finfo(np.float64).eps) * float(np.linalg.norm(total[self.free]))
+        return (f - ext)[self.free], floor
+
+    def _element_stiffness(self, tangent: FloatArray) -> FloatArray:
+        """Element tangent stiffness ∫ B^T EI_t B dx + K_g, shape (elements, 4, 4) [N/m]."""
+        ne = self.h.size
+        bending = np.einsum("eqk,eq,eql->ekl", self.b, (self.weights * tangent).reshape(ne, 3), self.b)
+        return np.asarray(bending + self.kg_e, dtype=np.float64)
+
+    def dense_stiffness(self, tangent: FloatArray) -> FloatArray:
+        """The free-dof tangent stiffness as a dense matrix (reference for tests and benchmarks) [N/m]."""
+        k = np.zeros((self.ndof, self.ndof))
         rows = np.repeat(self.dofs[:, :, None], 4, axis=2)
         cols = np.repeat(self.dofs[:, None, :], 4, axis=1)
-        np.add.at(k, (rows.ravel(), cols.ravel()), ke.ravel())
-        return k
+        np.add.at(k, (rows.ravel(), cols.ravel()), self._element_stiffness(tangent).ravel())
+        return np.asarray(k[np.ix_(self.free, self.free)], dtype=np.float64)
 
-    def _fixed_stiffness(self) -> FloatArray:
-        """Stiffness with EI_max at every section (free dofs), computed once [N/m]."""
+    def band_stiffness(self, tangent: FloatArray) -> FloatArray:
+        """The free-dof tangent stiffness in banded upper form, shape (4, free dofs) [N/m]:
+        ``band[3 + i - j, j] = K[i, j]`` for i <= j (O(N) assembly)."""
+        values = self._element_stiffness(tangent)[self._band_keep]
+        n = self.free.size
+        band = np.bincount(self._band_flat, weights=values, minlength=(BANDWIDTH + 1) * n)
+        return np.asarray(band.reshape(BANDWIDTH + 1, n), dtype=np.float64)
+
+    def _fixed_factor(self) -> FloatArray:
+        """Cholesky factor of the banded stiffness with EI_max at every section, computed once."""
         if self._fixed is None:
-            tangent = np.full(self.weights.size, self.section.ei_max)
-            self._fixed = self._stiffness(tangent)[np.ix_(self.free, self.free)]
+            from scipy.linalg import cholesky_banded
+
+            self._fixed = cholesky_banded(self.band_stiffness(np.full(self.weights.size, self.section.ei_max)))
         return self._fixed
 
     def _bounded_tangent(self, update: Any, kappa_c: FloatArray, moment_c: FloatArray, kappa: FloatArray) -> FloatArray:
@@ -300,38 +356,41 @@ class Beam:
         self, u: FloatArray, state: Any, moment_c: FloatArray, force: float, scale: float, fixed: bool
     ) -> tuple[FloatArray, Any, FloatArray, int]:
         """Newton iterations from the committed (u, state) to equilibrium at ``force``."""
+        from scipy.linalg import cho_solve_banded, cholesky_banded
+
         kappa_c = self.curvatures(u)
         trial_u = u.copy()
         update = self.section.update(state, kappa_c)
         ext = np.zeros(2 * self.nodes)
         ext[self.load_dof] = force
         free = self.free
-        r = (self._forces(update.moment, trial_u) - ext)[free]
+        r, floor = self._residual(update.moment, update.tangent, trial_u, ext)
         norm = float(np.linalg.norm(r))
         for iteration in range(1, (FIXED_ITERATIONS if fixed else MAX_ITERATIONS) + 1):
             if norm <= RESIDUAL_RTOL * scale:
                 return trial_u, update.state, update.moment, iteration - 1
             if fixed:
-                k = self._fixed_stiffness()
+                factor = self._fixed_factor()
             else:
                 # The consistent tangent while the system stays positive definite (quadratic
-                # convergence); the bounded tangent where it would not (TC slip windows).
-                k = self._stiffness(update.tangent)[np.ix_(free, free)]
+                # convergence; the banded Cholesky is the definiteness test); the bounded
+                # tangent where it would not (only the TC paper reading's slip windows).
                 try:
-                    np.linalg.cholesky(k)
+                    factor = cholesky_banded(self.band_stiffness(update.tangent))
                 except np.linalg.LinAlgError:
                     self.fallbacks["bounded_tangent"] += 1
                     kappa = self.curvatures(trial_u)
-                    k = self._stiffness(self._bounded_tangent(update, kappa_c, moment_c, kappa))[np.ix_(free, free)]
-            try:
-                du = np.linalg.solve(k, -r)
-            except np.linalg.LinAlgError:
-                break
-            # Round-off floor: a correction at the last bits of u, with a residual already
-            # small (ROUNDOFF_RTOL of the load), is converged (fine meshes, stiff clamp rows).
-            if (
-                np.max(np.abs(du)) <= 1e-12 * max(float(np.max(np.abs(trial_u))), 1e-300)
-                and norm <= ROUNDOFF_RTOL * scale
+                    bounded = self._bounded_tangent(update, kappa_c, moment_c, kappa)
+                    try:
+                        factor = cholesky_banded(self.band_stiffness(bounded))
+                    except np.linalg.LinAlgError:
+                        break
+            du = cho_solve_banded((factor, False), -r)
+            # Round-off floor: a correction at round-off level of u, with a residual already
+            # small (ROUNDOFF_RTOL of the load, or at the force sums' own round-off floor on fine
+            # meshes), is converged (stiff clamp rows).
+            if np.max(np.abs(du)) <= CORRECTION_RTOL * max(float(np.max(np.abs(trial_u))), 1e-300) and norm <= max(
+                ROUNDOFF_RTOL * scale, floor
             ):
                 return trial_u, update.state, update.moment, iteration - 1
             step = 1.0
@@ -339,12 +398,12 @@ class Beam:
                 cand = trial_u.copy()
                 cand[free] += step * du
                 cand_update = self.section.update(state, self.curvatures(cand))
-                cand_r = (self._forces(cand_update.moment, cand) - ext)[free]
+                cand_r, cand_floor = self._residual(cand_update.moment, cand_update.tangent, cand, ext)
                 cand_norm = float(np.linalg.norm(cand_r))
                 if cand_norm < LINE_SEARCH_GROWTH * norm or step < 0.1:
                     break
                 step *= 0.5
-            trial_u, update, r, norm = cand, cand_update, cand_r, cand_norm
+            trial_u, update, r, norm, floor = cand, cand_update, cand_r, cand_norm, cand_floor
             if not np.all(np.isfinite(trial_u)):
                 break
         raise _NoConvergenceError

@@ -188,3 +188,30 @@ def test_small_slopes_hold_for_the_study_loads() -> None:
     theta = float(np.max(np.abs(result.nodal_slope)))
     assert theta < 0.03
     assert theta**2 / 2.0 < 5e-4
+
+
+@pytest.mark.parametrize("span", [None, 0.5])
+def test_banded_stiffness_equals_the_dense_assembly(span: float | None) -> None:
+    """The O(N) banded assembly (upper form, half-bandwidth 3) holds exactly the entries of the
+    dense one, free end and far pin alike."""
+    beam = constant_beam(1800.07, TENSION, 1.0, elements=17, span=span)
+    tangent = np.linspace(30.0, 1800.0, beam.weights.size)
+    dense = beam.dense_stiffness(tangent)
+    band = beam.band_stiffness(tangent)
+    n = dense.shape[0]
+    rebuilt = np.zeros((n, n))
+    for d in range(4):
+        idx = np.arange(d, n)
+        rebuilt[idx - d, idx] = band[3 - d, d:]
+    rebuilt = np.triu(rebuilt) + np.triu(rebuilt, 1).T
+    assert np.array_equal(np.triu(dense, 4), np.zeros((n, n)))  # nothing outside the band
+    assert np.allclose(rebuilt, dense, rtol=1e-15, atol=1e-12 * np.abs(dense).max())
+
+
+@pytest.mark.parametrize("elements", [1024, 10000])
+def test_fine_meshes_run_and_match_the_closed_form(elements: int) -> None:
+    """Issue 10: --elements 1024 overflowed (g**elements); 10 000 elements must run. Closed form
+    of notes §10 at the issue's bound."""
+    beam = constant_beam(1800.07, TENSION, 1.0, elements=elements)
+    result = beam.run(np.array([100.0]))
+    assert result.deflection[0] == pytest.approx(closed_form_deflection(100.0, TENSION, 1800.07, 1.0)[0], rel=1e-6)

@@ -567,3 +567,17 @@ def test_deflect_sts_below_first_slip_runs_as_constant_ei_max() -> None:
     assert a == b
     code, _, err = run("deflect", "cardinal", "--length", "1", "--force", "300", "--model", "sts", "--steps", "4")
     assert "solved as constant EI_max" not in err
+
+
+def test_one_blas_thread_whatever_the_core_count() -> None:
+    """Issue 10: numpy's BLAS must run on one thread in cablebend (set before numpy loads)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import cablebend, numpy, threadpoolctl; "
+        "print(max(p['num_threads'] for p in threadpoolctl.threadpool_info() if p['user_api'] == 'blas'))"
+    )
+    env = {k: v for k, v in __import__("os").environ.items() if not k.endswith("_NUM_THREADS")}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env)
+    assert out.stdout.strip() == "1"
