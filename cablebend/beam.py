@@ -28,6 +28,7 @@ from dataclasses import dataclass
 from typing import Any, Protocol
 
 import numpy as np
+from scipy.linalg import cho_solve_banded, cholesky_banded
 
 from cablebend.errors import AnalysisError
 from cablebend.geometry import FloatArray
@@ -325,8 +326,6 @@ class Beam:
     def _fixed_factor(self) -> FloatArray:
         """Cholesky factor of the banded stiffness with EI_max at every section, computed once."""
         if self._fixed is None:
-            from scipy.linalg import cholesky_banded
-
             self._fixed = cholesky_banded(self.band_stiffness(np.full(self.weights.size, self.section.ei_max)))
         return self._fixed
 
@@ -341,26 +340,30 @@ class Beam:
 
     # ------------------------------------------------------------------ solution
     def _solve_increment(
-        self, u: FloatArray, state: Any, moment_c: FloatArray, force: float, scale: float
-    ) -> tuple[FloatArray, Any, FloatArray, int]:
+        self, u: FloatArray, state: Any, moment_c: FloatArray, force: float, scale: float, start: Any
+    ) -> tuple[FloatArray, Any, FloatArray, int, Any]:
         """Equilibrium at ``force`` from the committed (u, state): Newton on the consistent /
         bounded tangent, then, if that fails, the robust fixed-stiffness iteration (EI_max
-        tangent, as in the initial-stiffness method) before the caller bisects."""
+        tangent, as in the initial-stiffness method) before the caller bisects. ``start`` is the
+        section update at the committed point (the converged one of the previous increment)."""
         try:
-            return self._iterate(u, state, moment_c, force, scale, fixed=False)
+            return self._iterate(u, state, moment_c, force, scale, fixed=False, start=start)
         except _NoConvergenceError:
             self.fallbacks["fixed_stiffness"] += 1
-            return self._iterate(u, state, moment_c, force, scale, fixed=True)
+            return self._iterate(u, state, moment_c, force, scale, fixed=True, start=start)
 
     def _iterate(
-        self, u: FloatArray, state: Any, moment_c: FloatArray, force: float, scale: float, fixed: bool
-    ) -> tuple[FloatArray, Any, FloatArray, int]:
-        """Newton iterations from the committed (u, state) to equilibrium at ``force``."""
-        from scipy.linalg import cho_solve_banded, cholesky_banded
+        self, u: FloatArray, state: Any, moment_c: FloatArray, force: float, scale: float, fixed: bool, start: Any
+    ) -> tuple[FloatArray, Any, FloatArray, int, Any]:
+        """Newton iterations from the committed (u, state) to equilibrium at ``force``.
 
+        The first residual reuses ``start``, the update that produced the committed state: a
+        section update at the committed curvature changes nothing and returns the same moment
+        and the tangent of continued motion, which that update already holds (issue 10: the
+        recomputation was 12.7 % of a TC ``deflect``)."""
         kappa_c = self.curvatures(u)
         trial_u = u.copy()
-        update = self.section.update(state, kappa_c)
+        update = start if start is not None else self.section.update(state, kappa_c)
         ext = np.zeros(2 * self.nodes)
         ext[self.load_dof] = force
         free = self.free
@@ -368,7 +371,7 @@ class Beam:
         norm = float(np.linalg.norm(r))
         for iteration in range(1, (FIXED_ITERATIONS if fixed else MAX_ITERATIONS) + 1):
             if norm <= RESIDUAL_RTOL * scale:
-                return trial_u, update.state, update.moment, iteration - 1
+                return trial_u, update.state, update.moment, iteration - 1, update
             if fixed:
                 factor = self._fixed_factor()
             else:
@@ -389,10 +392,9 @@ class Beam:
             # Round-off floor: a correction at round-off level of u, with a residual already
             # small (ROUNDOFF_RTOL of the load, or at the force sums' own round-off floor on fine
             # meshes), is converged (stiff clamp rows).
-            if np.max(np.abs(du)) <= CORRECTION_RTOL * max(float(np.max(np.abs(trial_u))), 1e-300) and norm <= max(
-                ROUNDOFF_RTOL * scale, floor
-            ):
-                return trial_u, update.state, update.moment, iteration - 1
+            at_roundoff = np.max(np.abs(du)) <= CORRECTION_RTOL * max(float(np.max(np.abs(trial_u))), 1e-300)
+            if at_roundoff and norm <= max(ROUNDOFF_RTOL * scale, floor):
+                return trial_u, update.state, update.moment, iteration - 1, update
             step = 1.0
             for _ in range(6):  # backtracking only when the full step makes the residual explode
                 cand = trial_u.copy()
@@ -430,14 +432,15 @@ class Beam:
         t_out = np.zeros((steps, self.nodes))
         iterations = np.zeros(steps, dtype=int)
         previous = 0.0
-        moment_c = self.section.update(state, np.zeros(n_sec)).moment
+        start = self.section.update(state, np.zeros(n_sec))
+        moment_c = start.moment
         for i, target in enumerate(forces):
             pending = [(previous, target, 0)]
             total_iter = 0
             while pending:
                 f_from, f_to, depth = pending.pop(0)
                 try:
-                    u_new, state_new, m_new, it = self._solve_increment(u, state, moment_c, f_to, scale)
+                    u_new, state_new, m_new, it, update = self._solve_increment(u, state, moment_c, f_to, scale, start)
                 except _NoConvergenceError:
                     if depth >= MAX_BISECTIONS:
                         raise AnalysisError(
@@ -447,7 +450,7 @@ class Beam:
                     middle = 0.5 * (f_from + f_to)
                     pending[0:0] = [(f_from, middle, depth + 1), (middle, f_to, depth + 1)]
                     continue
-                u, state, moment_c = u_new, state_new, m_new
+                u, state, moment_c, start = u_new, state_new, m_new, update
                 total_iter += it
             previous = target
             kappa_out[i] = state.kappa

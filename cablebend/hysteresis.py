@@ -48,6 +48,9 @@ IntArray = NDArray[np.int64]
 
 #: Initial depth of the per-contact stack of reversal points; grows on demand.
 STACK_DEPTH = 8
+#: The same for the series elements of the compatible TC: a symmetric cycle needs 2; nested
+#: loops grow it (a reversal copies the stack, so a shallow one is cheaper).
+SERIES_STACK_DEPTH = 2
 #: Relative rounding floor of a loop-area sum (1600 terms of ~1e-16 relative error each,
 #: with a wide margin): smaller |energies| are elastic loops, reported as 0 [-].
 ENERGY_ROUNDING = 1e-11
@@ -205,7 +208,7 @@ class HysteresisLaw:
             slip=np.zeros((n, c), dtype=np.int64), direction=np.zeros(n, dtype=np.int64),
             stack_y=np.zeros((n, c, STACK_DEPTH)), stack_h=np.zeros((n, c, STACK_DEPTH)),
             depth=np.zeros((n, c), dtype=np.int64),
-            contacts=series.rest_state(n, c, STACK_DEPTH) if self.series else None,
+            contacts=series.rest_state(n, c, SERIES_STACK_DEPTH) if self.series else None,
         )  # fmt: skip
 
     # ------------------------------------------------------------------ pressure
@@ -465,6 +468,7 @@ class HysteresisLaw:
                 last=np.where(keep, contacts.last, trial.last), slip=np.where(keep, contacts.slip, trial.slip),
                 slipped=np.where(keep, contacts.slipped, trial.slipped), stack_f=trial.stack_f,
                 stack_t=trial.stack_t, depth=np.where(keep, contacts.depth, trial.depth),
+                outer=np.where(keep, contacts.outer, trial.outer),
             )  # fmt: skip
             f = np.where(keep, contacts.f, f)
         return f, rate * self.c_stick[None, :], replace(state, contacts=trial)

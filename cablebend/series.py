@@ -46,6 +46,8 @@ IntArray = np.ndarray
 #: Newton iterations of the branch solve; both iterations start on the convex side of the
 #: root and converge monotonically and quadratically (6 reach rounding from any start).
 _NEWTON_STEPS = 8
+#: A Newton step below this (relative to x; absolute in z) is at rounding: stop iterating.
+_CONVERGED = 4e-16
 #: Branch-solve switch: below this load ratio x Newton runs in x, above it in z = (1 - x)^(1/3).
 _X_SWITCH = 0.5
 
@@ -83,7 +85,10 @@ def solve_branch(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray
         xl = t_l / (1.0 + (2.0 / 3.0) * c_l)
         for _ in range(_NEWTON_STEPS):
             deriv = 1.0 + c_l * (2.0 / 3.0) * (1.0 - xl) ** (-1.0 / 3.0)
-            xl = xl - (xl + c_l * mindlin_shape(xl) - t_l) / deriv
+            change = (xl + c_l * mindlin_shape(xl) - t_l) / deriv
+            xl = xl - change
+            if np.all(np.abs(change) <= _CONVERGED * xl):  # typically after 4 steps
+                break
         xl = np.clip(xl, 0.0, _X_SWITCH)
         x[low] = xl
         slope[low] = 1.0 / (1.0 + c_l * (2.0 / 3.0) * (1.0 - xl) ** (-1.0 / 3.0))
@@ -95,8 +100,10 @@ def solve_branch(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray
             z = np.minimum(np.minimum(np.where(c_h > 0.0, np.sqrt(rest / c_h), np.inf), np.cbrt(rest)), 1.0)
             for _ in range(_NEWTON_STEPS):
                 deriv = 3.0 * z * z + 2.0 * c_h * z
-                step = np.where(deriv > 0.0, (z * z * z + c_h * z * z - rest) / deriv, 0.0)
-                z = np.maximum(z - step, 0.0)
+                change = np.where(deriv > 0.0, (z * z * z + c_h * z * z - rest) / deriv, 0.0)
+                z = np.maximum(z - change, 0.0)
+                if np.all(np.abs(change) <= _CONVERGED):  # typically after 6 steps
+                    break
             x[high] = 1.0 - z * z * z
             slope[high] = np.where(z > 0.0, z / (z + (2.0 / 3.0) * c_h), 0.0)
     return x, slope
@@ -155,6 +162,8 @@ class ContactState:
         slipped: The contact has slipped grossly at least once (its virgin curve is gone).
         stack_f, stack_t: Reversal points (f_r, t_r), shape (n, C, depth) [N].
         depth: Reversal points in use [-].
+        outer: Imposed increment t where the branch from the first reversal point rejoins the
+            opposite virgin curve (or reaches the opposite gross slip) [N]; set with that point.
     """
 
     t: FloatArray
@@ -165,6 +174,7 @@ class ContactState:
     stack_f: FloatArray
     stack_t: FloatArray
     depth: IntArray
+    outer: FloatArray
 
 
 def rest_state(n: int, c: int, depth: int = 8) -> ContactState:
@@ -172,11 +182,28 @@ def rest_state(n: int, c: int, depth: int = 8) -> ContactState:
     zeros = np.zeros((n, c))
     ints = np.zeros((n, c), dtype=np.int64)
     return ContactState(zeros, zeros, ints, ints, np.zeros((n, c), dtype=bool),
-                        np.zeros((n, c, depth)), np.zeros((n, c, depth)), ints)  # fmt: skip
+                        np.zeros((n, c, depth)), np.zeros((n, c, depth)), ints, zeros)  # fmt: skip
 
 
 def _take(stack: FloatArray, index: IntArray) -> FloatArray:
-    return np.asarray(np.take_along_axis(stack, np.maximum(index, 0)[..., None], axis=2)[..., 0], dtype=np.float64)
+    """stack[i, j, index[i, j]] (index clipped at 0), by flat indexing."""
+    n, m, depth = stack.shape
+    flat = np.arange(n * m).reshape(n, m) * depth + np.maximum(index, 0)
+    return np.asarray(stack.ravel()[flat], dtype=np.float64)
+
+
+def outer_bound(
+    f1: FloatArray, t1: FloatArray, d: FloatArray, up: FloatArray, down: FloatArray, c: FloatArray
+) -> FloatArray:
+    """t where the branch from a first reversal point (f1, t1), moving in d, rejoins the
+    opposite virgin curve: at the scaled mirror f = -(L_d / L_-d) f1, a force change
+    |f1| (L_up + L_down) / L_-d away (the opposite capacity if f1 is a gross slip) [N]."""
+    span_cap = up + down
+    back = np.where(d > 0, down, up)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        change = np.abs(f1) * span_cap / np.where(back > 0.0, back, 1.0)
+    change = np.where(np.isnan(change) | (f1 == 0.0), 0.0, change)
+    return np.asarray(t1 + d * imposed_span(change, span_cap, c), dtype=np.float64)
 
 
 def step(
@@ -202,8 +229,7 @@ def step(
     df_ = d.astype(np.float64)
     span_cap = up + down
     cap_d = np.where(d > 0, up, down)
-    cap_back = np.where(d > 0, down, up)
-    stack_f, stack_t, depth = state.stack_f, state.stack_t, state.depth
+    stack_f, stack_t, depth, outer = state.stack_f, state.stack_t, state.depth, state.outer
     slip, slipped = state.slip, state.slipped
     moving = d != 0
     reverse = moving & (state.last != 0) & (state.last != d)
@@ -221,24 +247,25 @@ def step(
         rows, cols = np.nonzero(from_slip | push)
         stack_f[rows, cols, slot[rows, cols]] = state.f[rows, cols]
         stack_t[rows, cols, slot[rows, cols]] = state.t[rows, cols]
+        # The first reversal point fixes where its branch rejoins the envelope (outer_bound).
+        first = slot[rows, cols] == 0
+        if first.any():
+            r0, c0 = rows[first], cols[first]
+            outer = outer.copy()
+            outer[r0, c0] = outer_bound(state.f[r0, c0], state.t[r0, c0], df_[r0, c0], up[c0], down[c0], c[c0])
         depth = np.where(from_slip, 1, np.where(push, depth + 1, depth))
         slip = np.where(from_slip, 0, slip)
     sliding = moving & (slip != 0) & (slip == d)
     curve = ~sliding & moving
     # Masing memory: close every loop the new point passes. At depth 1 the bound is where the
-    # branch rejoins the opposite virgin curve, at the scaled mirror f = -(L_d / L_-d) f_1 of
-    # the reversal point (the opposite capacity if the element slipped there).
-    f1, t1r = stack_f[..., 0], stack_t[..., 0]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        outer_df = np.abs(f1) * span_cap / np.where(cap_back > 0.0, cap_back, 1.0)
-    outer_df = np.where(np.isnan(outer_df) | (f1 == 0.0), 0.0, outer_df)
-    outer_t = t1r + df_ * imposed_span(outer_df, span_cap, c)
+    # branch rejoins the opposite virgin curve (``outer``).
     for _ in range(stack_f.shape[2] + 1):
-        bound = np.where(depth >= 2, _take(stack_t, depth - 2), outer_t)
+        deep = depth >= 2
+        bound = np.where(deep, _take(stack_t, depth - 2), outer) if deep.any() else outer
         passes = curve & (depth >= 1) & (df_ * (t1 - bound) >= 0.0)
         if not passes.any():
             break
-        depth = np.where(passes, np.where(depth >= 2, depth - 2, 0), depth)
+        depth = np.where(passes, np.where(deep, depth - 2, 0), depth)
     top = depth - 1
     f_r = np.where(depth >= 1, _take(stack_f, top), 0.0)
     t_r = np.where(depth >= 1, _take(stack_t, top), 0.0)
@@ -264,5 +291,6 @@ def step(
         stack_f=stack_f,
         stack_t=stack_t,
         depth=np.where(new_slip, 0, depth),
+        outer=outer,
     )
     return f_new, slope, trial
