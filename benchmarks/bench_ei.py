@@ -3,7 +3,7 @@
 Measured in one run, alternating the two commands so that machine load affects both:
 
     job   = cablebend ei cardinal --tension 0.13,0.26,0.40 --model both -o <tmp>
-    floor = python -c "import numpy, scipy.special"
+    floor = python -c "import numpy"
 
 It prints the median of each and their ratio (target <= 1.5, issue "Section model"), and
 the in-process time of the library call alone. Not a test: timings are not asserted.
@@ -38,7 +38,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         out = str(Path(tmp) / "ei.csv")
         job = [*base, "ei", "cardinal", "--tension", "0.13,0.26,0.40", "--model", "both", "-o", out, "-q"]
-        floor = [sys.executable, "-c", "import numpy, scipy.special"]
+        floor = [sys.executable, "-c", "import numpy"]
         wall(job)
         wall(floor)  # warm the file cache
         jobs, floors = [], []
@@ -62,7 +62,7 @@ def main() -> None:
     library = (time.perf_counter() - start) / loops
     job_s, floor_s = statistics.median(jobs), statistics.median(floors)
     print(f"job   (cablebend ei cardinal x3 tensions x2 models, 121 points): median {job_s * 1e3:7.1f} ms")
-    print(f"floor (python -c 'import numpy, scipy.special'):                 median {floor_s * 1e3:7.1f} ms")
+    print(f"floor (python -c 'import numpy'):                 median {floor_s * 1e3:7.1f} ms")
     print(f"ratio job/floor: {job_s / floor_s:.2f}  (target <= 1.5; {args.repeat} alternating runs)")
     print(f"library call ei_table alone (in process): {library * 1e3:.1f} ms")
 

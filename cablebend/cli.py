@@ -253,8 +253,8 @@ def ei(
 
     def body() -> None:
         start = time.perf_counter()
-        from cablebend.io import write_table
-        from cablebend.tables import curvature_grid, ei_table
+        from cablebend.io import write_blocks
+        from cablebend.tables import curvature_grid, ei_blocks, ei_table
 
         desc, cases, options = prepare(
             conductor, model, tension, mu,
@@ -264,17 +264,22 @@ def ei(
         warn_admissibility(desc, cases, options)
         grid = curvature_grid(kappa_min, kappa_max, points)
         _check_plot(plot)
-        table = ei_table(desc.to_cable(), cases, grid, options)
-        write_table(table, output, sys.stdout)
-        if plot is not None:
+        cable = desc.to_cable()
+        if plot is not None:  # the plot needs the whole table
+            table = ei_table(cable, cases, grid, options)
+            shells = write_blocks(iter([table]), output, sys.stdout)
             from cablebend.plots import ei_figure, save
 
             save(ei_figure(table, desc.name), plot)
-        for note in table.notes:
-            _say(quiet, f"cablebend: {note}")
-        for warning in table.warnings:
-            print(f"cablebend: {warning}", file=sys.stderr)
-        _summary(quiet, "ei", desc.name, cases, f"{points} curvatures, {table.rows} rows", start)
+        else:  # block by block: memory bounded whatever --points
+            shells = write_blocks(ei_blocks(cable, cases, grid, options), output, sys.stdout)
+        for shell in shells:
+            for note in shell.notes:
+                _say(quiet, f"cablebend: {note}")
+            for warning in shell.warnings:
+                print(f"cablebend: {warning}", file=sys.stderr)
+        rows = len(cases) * grid.size
+        _summary(quiet, "ei", desc.name, cases, f"{points} curvatures, {rows} rows", start)
 
     _run(body)
 

@@ -17,12 +17,14 @@ import math
 import tomllib
 from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from cablebend.errors import InputError
-from cablebend.geometry import Cable, Layer, touching_lay_radii
+
+if TYPE_CHECKING:  # geometry imports numpy: kept off the path of `conductors` and `validate`
+    from cablebend.geometry import Cable
 
 #: Default bearing yield strength of a contact pair [MPa] (TC paper: 240 MPa "in all cases").
 DEFAULT_BEARING_YIELD_MPA = 240.0
@@ -134,6 +136,8 @@ class Conductor(BaseModel):
     # ------------------------------------------------------------------ derived
     def lay_radii_m(self) -> list[float]:
         """Lay radius of every layer, core first [m] (user value or touching)."""
+        from cablebend.geometry import touching_lay_radii
+
         diameters = [self.core.wire_diameter_mm * 1e-3] + [lay.wire_diameter_mm * 1e-3 for lay in self.layers]
         touching = touching_lay_radii(diameters)
         radii = [0.0]
@@ -164,6 +168,8 @@ class Conductor(BaseModel):
 
     def to_cable(self) -> Cable:
         """The SI :class:`Cable` of this description."""
+        from cablebend.geometry import Cable, Layer
+
         radii = self.lay_radii_m()
         angles = self.lay_angles_rad()
         core = self.core

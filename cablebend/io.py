@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 import os
 import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 from typing import TextIO
 
@@ -30,24 +31,55 @@ def format_value(value: object) -> str:
     return str(value)
 
 
+def column_cells(values: list[object]) -> list[str]:
+    """The cells of one column (``format_value`` of each), column-wise: a column of floats, the
+    common case, is formatted by one ``repr`` per value without per-cell type dispatch."""
+    if values and all(type(v) is float for v in values):
+        return ["" if v != v else repr(v) for v in values]  # v != v: NaN, an empty cell
+    return [format_value(v) for v in values]
+
+
+def rows_text(table: Table) -> str:
+    """The CSV rows of a table (no header), ``\\n`` line ends, formatted column by column."""
+    columns = [column_cells(table.data[name]) for name in table.columns]
+    if not columns or not columns[0]:
+        return ""
+    return "\n".join(map(",".join, zip(*columns, strict=True))) + "\n"
+
+
 def table_text(table: Table) -> str:
     """The CSV text of a table, header first, ``\\n`` line ends."""
-    columns = list(table.columns)
-    lines = [",".join(columns)]
-    data = [table.data[name] for name in columns]
-    for row in zip(*data, strict=True):
-        lines.append(",".join(format_value(v) for v in row))
-    return "\n".join(lines) + "\n"
+    return ",".join(table.columns) + "\n" + rows_text(table)
 
 
 def write_table(table: Table, path: Path | None, stdout: TextIO) -> None:
     """Write the CSV to ``path`` atomically (a complete file or none), or to ``stdout``."""
-    text = table_text(table)
+    write_blocks(iter([table]), path, stdout)
+
+
+def write_blocks(blocks: Iterator[Table], path: Path | None, stdout: TextIO) -> list[Table]:
+    """Write a table given as consecutive blocks with the same columns: the header once, then
+    each block as it comes, so that memory stays that of one block. To ``path`` atomically
+    (a failure while a later block is computed leaves no file); to ``stdout`` block by block
+    (a failure there ends the output early and the exit code says so). Returns the blocks'
+    shells (columns, notes, warnings; their rows dropped) for the caller's messages."""
+    shells: list[Table] = []
+
+    def chunks() -> Iterator[bytes]:
+        for number, block in enumerate(blocks):
+            text = rows_text(block)
+            if number == 0:
+                text = ",".join(block.columns) + "\n" + text
+            shells.append(Table(block.columns, notes=block.notes, warnings=block.warnings))
+            yield text.encode("utf-8")
+
     if path is None:
-        stdout.write(text)
+        for data in chunks():
+            stdout.write(data.decode("utf-8"))
         stdout.flush()
-        return
-    write_text(text, path)
+    else:
+        write_chunks(chunks(), path)
+    return shells
 
 
 def write_text(text: str, path: Path) -> None:
@@ -57,6 +89,11 @@ def write_text(text: str, path: Path) -> None:
 
 def write_bytes(data: bytes, path: Path) -> None:
     """Write ``data`` to ``path`` atomically; into non-regular files directly."""
+    write_chunks(iter([data]), path)
+
+
+def write_chunks(chunks: Iterator[bytes], path: Path) -> None:
+    """Write the concatenated ``chunks`` to ``path`` atomically; into non-regular files directly."""
     # Write through symlinks to their target, and straight into anything that is not a
     # regular file (/dev/null, /dev/stdout, a FIFO): replacing those would destroy them.
     path = Path(os.path.realpath(path))
@@ -64,13 +101,15 @@ def write_bytes(data: bytes, path: Path) -> None:
         if path.is_dir():
             raise IsADirectoryError(21, "Is a directory", str(path))
         with open(path, "wb") as raw:
-            raw.write(data)
+            for data in chunks:
+                raw.write(data)
         return
     directory = path.parent
     handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
     try:
         with os.fdopen(handle, "wb") as binary:
-            binary.write(data)
+            for data in chunks:
+                binary.write(data)
         os.replace(temporary, path)
     except BaseException:
         Path(temporary).unlink(missing_ok=True)

@@ -94,6 +94,9 @@ SECANT_KAPPA_MIN = 1e-200
 #: Friction coefficients below this are frictionless (mu = 0): onsets scale with mu, and a
 #: subnormal mu makes mu p underflow to 0 (tests/stability) [-].
 MU_FRICTIONLESS = 1e-12
+#: Curvatures per chunk of ``SectionLaw.evaluate`` (wires x chunk temporaries: ~2 MB each for
+#: 60 wires) [-].
+EVALUATE_CHUNK = 4096
 #: Smallest 1 - x used in (1 - x)^(-1/3): keeps the (finite, steep) tangent finite.
 _TINY = 1e-300
 
@@ -586,16 +589,29 @@ class SectionLaw:
     def evaluate(self, kappa: FloatArray) -> SectionResult:
         """M(kappa), tangent, secant and slipped fraction on a grid of curvatures.
 
+        Evaluated in chunks of EVALUATE_CHUNK curvatures, so that the per-wire temporaries
+        (wires x chunk) stay bounded in memory and in cache whatever the grid size.
+
         Args:
             kappa: Curvatures, shape (K,) [1/m]; negative values use the odd extension.
         """
         kappa = np.asarray(kappa, dtype=np.float64)
+        if kappa.size > EVALUATE_CHUNK:
+            parts = [self._evaluate(kappa[i : i + EVALUATE_CHUNK]) for i in range(0, kappa.size, EVALUATE_CHUNK)]
+            return SectionResult(
+                *(np.concatenate([getattr(p, f) for p in parts]) for f in SectionResult.__dataclass_fields__)
+            )
+        return self._evaluate(kappa)
+
+    def _evaluate(self, kappa: FloatArray) -> SectionResult:
         sign = np.where(kappa < 0.0, -1.0, 1.0)
         mag = np.abs(kappa)
         delta, slope = self.increments(mag)
         lever = self.wires.lever
-        moment = self.ei_min * mag + lever @ delta
-        tangent = self.ei_min + lever @ slope
+        # Sums over wires row by row (not BLAS): the same bits for a curvature whatever the grid
+        # or chunk it sits in, so tables diff cleanly between runs of different --points.
+        moment = self.ei_min * mag + np.sum(lever[:, None] * delta, axis=0)
+        tangent = self.ei_min + np.sum(lever[:, None] * slope, axis=0)
         # Below SECANT_KAPPA_MIN, M / kappa is rounding (M is subnormal): use the limit, the tangent.
         with np.errstate(divide="ignore", invalid="ignore"):
             secant = np.where(mag > SECANT_KAPPA_MIN, moment / np.where(mag > 0.0, mag, 1.0), tangent)

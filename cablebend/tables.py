@@ -8,7 +8,7 @@ Column sets are documented in docs/cli.md and changes are recorded in CHANGELOG.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -147,43 +147,69 @@ def _keys(case: Case) -> dict[str, object]:
     return {"model": case.model, "tension_n": case.tension, "tension_rts": case.tension_rts, "mu": case.mu}
 
 
+#: Curvatures per block of ``ei_blocks``: bounds the memory of a table of any length (a block
+#: of 14 columns is ~4 MB as Python floats) [-].
+EI_BLOCK = 16384
+
+
+def ei_blocks(
+    cable: Cable, cases: Sequence[Case], kappa: np.ndarray, options: ModelOptions, block: int = EI_BLOCK
+) -> Iterator[Table]:
+    """The ``ei`` table as consecutive blocks of at most ``block`` rows, case by case: memory
+    bounded whatever the grid size (the section law evaluates in chunks too). A case's
+    warnings ride on its first block.
+
+    Raises:
+        AnalysisError: if any value is not finite (never written as a plausible CSV).
+    """
+    for case in cases:
+        law = _law(cable, case, options)
+        warnings = []
+        initial = law.initial_stiffness()
+        if case.model == "tc" and initial < law.ei_min:
+            warnings.append(
+                f"warning: tc at {case.tension_rts:.4g} RTS: initial EI {initial:.6g} N m2 is below EI_min "
+                f"{law.ei_min:.6g} N m2; the TC {options.tc_reading} reading is outside its range at this low "
+                "tension (docs/model.md, 'Low tension'); the default --tc-reading compatible is not"
+            )
+        for start in range(0, kappa.size, block):
+            grid = kappa[start : start + block]
+            res = law.evaluate(grid)
+            for name, values in (("moment", res.moment), ("tangent", res.ei_tangent), ("secant", res.ei_secant)):
+                bad = ~np.isfinite(values)
+                if bad.any():
+                    raise AnalysisError(
+                        f"{case.model} at {case.tension:g} N, mu = {case.mu:g}: non-finite {name} at curvature "
+                        f"{float(grid[bad][0]):g} 1/m; narrow --kappa-min/--kappa-max or report the conductor file"
+                    )
+            table = Table(EI_COLUMNS, warnings=warnings if start == 0 else [])
+            table.extend(
+                **_keys(case),
+                curvature_1_per_m=res.curvature,
+                moment_n_m=res.moment,
+                ei_tangent_n_m2=res.ei_tangent,
+                ei_secant_n_m2=res.ei_secant,
+                ei_min_n_m2=law.ei_min,
+                ei_max_n_m2=law.ei_max,
+                ei_tangent_over_ei_max=res.ei_tangent / law.ei_max,
+                ei_secant_over_ei_max=res.ei_secant / law.ei_max,
+                slipped_wire_fraction=res.slipped_fraction,
+                admissible=law.admissible,
+            )
+            yield table
+
+
 def ei_table(cable: Cable, cases: Sequence[Case], kappa: np.ndarray, options: ModelOptions) -> Table:
-    """M(kappa), tangent and secant EI for every case on the grid ``kappa``.
+    """M(kappa), tangent and secant EI for every case on the grid ``kappa`` (one table).
 
     Raises:
         AnalysisError: if any value is not finite (never written as a plausible CSV).
     """
     table = Table(EI_COLUMNS)
-    for case in cases:
-        law = _law(cable, case, options)
-        res = law.evaluate(kappa)
-        for name, values in (("moment", res.moment), ("tangent", res.ei_tangent), ("secant", res.ei_secant)):
-            bad = ~np.isfinite(values)
-            if bad.any():
-                raise AnalysisError(
-                    f"{case.model} at {case.tension:g} N, mu = {case.mu:g}: non-finite {name} at curvature "
-                    f"{float(kappa[bad][0]):g} 1/m; narrow --kappa-min/--kappa-max or report the conductor file"
-                )
-        initial = law.initial_stiffness()
-        if case.model == "tc" and initial < law.ei_min:
-            table.warnings.append(
-                f"warning: tc at {case.tension_rts:.4g} RTS: initial EI {initial:.6g} N m2 is below EI_min "
-                f"{law.ei_min:.6g} N m2; the TC {options.tc_reading} reading is outside its range at this low "
-                "tension (docs/model.md, 'Low tension'); the default --tc-reading compatible is not"
-            )
-        table.extend(
-            **_keys(case),
-            curvature_1_per_m=res.curvature,
-            moment_n_m=res.moment,
-            ei_tangent_n_m2=res.ei_tangent,
-            ei_secant_n_m2=res.ei_secant,
-            ei_min_n_m2=law.ei_min,
-            ei_max_n_m2=law.ei_max,
-            ei_tangent_over_ei_max=res.ei_tangent / law.ei_max,
-            ei_secant_over_ei_max=res.ei_secant / law.ei_max,
-            slipped_wire_fraction=res.slipped_fraction,
-            admissible=law.admissible,
-        )
+    for block in ei_blocks(cable, cases, kappa, options):
+        for name in EI_COLUMNS:
+            table.data[name].extend(block.data[name])
+        table.warnings.extend(block.warnings)
     return table
 
 

@@ -581,3 +581,38 @@ def test_one_blas_thread_whatever_the_core_count() -> None:
     env = {k: v for k, v in __import__("os").environ.items() if not k.endswith("_NUM_THREADS")}
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env)
     assert out.stdout.strip() == "1"
+
+
+def test_ei_blocks_concatenate_to_the_whole_table() -> None:
+    """Issue 10: ei streams block by block (bounded memory); the blocks are the table."""
+    from cablebend.cases import build_cases
+    from cablebend.conductor import load_conductor
+    from cablebend.io import rows_text, table_text
+    from cablebend.tables import ei_blocks, ei_table
+
+    cable = load_conductor("petunia").to_cable()
+    rts = cable.rated_tensile_strength
+    cases = build_cases(["sts", "tc"], [(0.1 * rts, 0.1), (0.3 * rts, 0.3)], [0.5])
+    grid = np.geomspace(1e-5, 0.3, 23)
+    blocks = list(ei_blocks(cable, cases, grid, ModelOptions(), block=7))
+    assert max(len(b.data["curvature_1_per_m"]) for b in blocks) == 7
+    whole = table_text(ei_table(cable, cases, grid, ModelOptions()))
+    assert ",".join(blocks[0].columns) + "\n" + "".join(rows_text(b) for b in blocks) == whole
+
+
+@pytest.mark.parametrize("args", [["conductors"], ["--version"], ["--help"]])
+def test_light_commands_do_not_import_numpy(args: list[str]) -> None:
+    """Issue 10: listing, --help and --version start without numpy."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, runpy, contextlib, io\n"
+        f"sys.argv = ['cablebend', *{args!r}]\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        "    try:\n        runpy.run_module('cablebend', run_name='__main__')\n"
+        "    except SystemExit:\n        pass\n"
+        "print('numpy' in sys.modules)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
