@@ -23,6 +23,7 @@ from cablebend.errors import CablebendError, InputError
 if TYPE_CHECKING:
     from cablebend.cases import Case
     from cablebend.conductor import Conductor
+    from cablebend.io import Outputs
     from cablebend.section import ModelOptions
 
 app = typer.Typer(
@@ -35,6 +36,13 @@ app = typer.Typer(
 )
 
 T = TypeVar("T")
+
+#: Resource limits of the beam (checked before any allocation; docs/cli.md): 10 000 elements
+#: run (banded solver, ~1 s per load step); steps per quarter cycle and cycles bound the
+#: length of the load path.
+MAX_ELEMENTS = 10000
+MAX_STEPS = 10000
+MAX_CYCLES = 1000
 
 # ---------------------------------------------------------------- shared options
 ConductorArg = Annotated[str, typer.Argument(help="Shipped conductor name (cardinal) or a TOML file path.")]
@@ -142,6 +150,18 @@ def prepare(
     desc = load_conductor(conductor)
     cases = cases_for(desc, model, tension, mu)
     return desc, cases, model_options(*choices)  # type: ignore[arg-type]
+
+
+def input_files(*specs: object) -> list[Path]:
+    """The files among a command's inputs (a conductor given by name is not a file)."""
+    return [Path(str(spec)) for spec in specs if spec is not None and Path(str(spec)).is_file()]
+
+
+def outputs(targets: dict[str, Path | None], *inputs: object) -> Outputs:
+    """The command's output set, validated before any work (io.Outputs; exit 2 if unsafe)."""
+    from cablebend.io import Outputs
+
+    return Outputs(targets, input_files(*inputs), sys.stdout)
 
 
 def warn_admissibility(desc: Conductor, cases: list[Case], options: ModelOptions) -> None:
@@ -253,26 +273,31 @@ def ei(
 
     def body() -> None:
         start = time.perf_counter()
-        from cablebend.io import write_blocks
+        from cablebend.io import table_chunks, table_text
         from cablebend.tables import curvature_grid, ei_blocks, ei_table
 
+        out = outputs({"-o": output, "--plot": plot}, conductor)
         desc, cases, options = prepare(
             conductor, model, tension, mu,
             slip_criterion, tc_reading, interface, compliance_scale, pressure_form, ellipticity, mindlin, bearing_yield,
             phase_deg,
         )  # fmt: skip
-        warn_admissibility(desc, cases, options)
         grid = curvature_grid(kappa_min, kappa_max, points)
         _check_plot(plot)
+        warn_admissibility(desc, cases, options)
         cable = desc.to_cable()
-        if plot is not None:  # the plot needs the whole table
-            table = ei_table(cable, cases, grid, options)
-            shells = write_blocks(iter([table]), output, sys.stdout)
-            from cablebend.plots import ei_figure, save
+        shells: list[Any] = []
+        with out:
+            if plot is not None:  # the plot needs the whole table, rendered before any file is written
+                from cablebend.plots import ei_figure, figure_bytes
 
-            save(ei_figure(table, desc.name), plot)
-        else:  # block by block: memory bounded whatever --points
-            shells = write_blocks(ei_blocks(cable, cases, grid, options), output, sys.stdout)
+                table = ei_table(cable, cases, grid, options)
+                image = figure_bytes(ei_figure(table, desc.name), plot)
+                shells.append(table)
+                out.write("-o", [table_text(table).encode("utf-8")])
+                out.write("--plot", [image])
+            else:  # block by block: memory bounded whatever --points
+                out.write("-o", table_chunks(ei_blocks(cable, cases, grid, options), shells))
         for shell in shells:
             for note in shell.notes:
                 _say(quiet, f"cablebend: {note}")
@@ -309,9 +334,10 @@ def show(
 
     def body() -> None:
         start = time.perf_counter()
-        from cablebend.io import write_table
+        from cablebend.io import table_text
         from cablebend.tables import show_table
 
+        out = outputs({"-o": output}, conductor)
         desc, cases, options = prepare(
             conductor, model, tension, mu,
             slip_criterion, tc_reading, interface, compliance_scale, pressure_form, ellipticity, mindlin, bearing_yield,
@@ -319,7 +345,8 @@ def show(
         )  # fmt: skip
         warn_admissibility(desc, cases, options)
         table = show_table(desc.to_cable(), cases, options)
-        write_table(table, output, sys.stdout)
+        with out:
+            out.write("-o", [table_text(table).encode("utf-8")])
         first = table.data
         bounds = f"EI_min = {first['ei_min_n_m2'][0]:.6g} N m2, EI_max = {first['ei_max_n_m2'][0]:.6g} N m2"
         _summary(quiet, "show", desc.name, cases, f"{table.rows} layer rows, {bounds}", start)
@@ -414,8 +441,10 @@ def loop(
 
     def body() -> None:
         start = time.perf_counter()
-        from cablebend.io import read_history, write_table
+        from cablebend.io import read_history, table_text
         from cablebend.tables import check_cycle_options, loop_tables
+
+        out = outputs({"-o": output, "--energy-out": energy_out, "--plot": plot}, conductor, history)
 
         desc, cases, options = prepare(
             conductor, model, tension, mu,
@@ -448,15 +477,19 @@ def loop(
             )  # fmt: skip
         finally:
             bar.stop()
-        write_table(table, output, sys.stdout)
-        if energy_out is not None:
-            write_table(energy, energy_out, sys.stdout)
+        image = None
+        if plot is not None:
+            from cablebend.plots import figure_bytes, loop_figure
+
+            image = figure_bytes(loop_figure(table, desc.name), plot)
+        with out:
+            out.write("-o", [table_text(table).encode("utf-8")])
+            if energy_out is not None:
+                out.write("--energy-out", [table_text(energy).encode("utf-8")])
+            if image is not None:
+                out.write("--plot", [image])
         for note in table.notes:
             _say(quiet, f"  {note}")
-        if plot is not None:
-            from cablebend.plots import loop_figure, save
-
-            save(loop_figure(table, desc.name), plot)
         last = energy.data["energy_j_per_m"][-1] if energy.rows else None
         summary = f", last cycle {last:.6g} J/m" if last is not None else ""
         _summary(quiet, "loop", desc.name, cases, f"{table.rows} rows{summary}", start)
@@ -497,9 +530,10 @@ def damping(
 
     def body() -> None:
         start = time.perf_counter()
-        from cablebend.io import write_table
+        from cablebend.io import table_text
         from cablebend.tables import check_cycle_options, damping_table, parse_amplitudes
 
+        out = outputs({"-o": output, "--plot": plot}, conductor)
         desc, cases, options = prepare(
             conductor, model, tension, mu,
             slip_criterion, tc_reading, interface, compliance_scale, pressure_form, ellipticity, mindlin, bearing_yield,
@@ -514,13 +548,17 @@ def damping(
             table = damping_table(desc.to_cable(), cases, options, values, cycles, points_per_cycle, bar)
         finally:
             bar.stop()
+        image = None
+        if plot is not None:
+            from cablebend.plots import damping_figure, figure_bytes
+
+            image = figure_bytes(damping_figure(table, desc.name), plot)
+        with out:
+            out.write("-o", [table_text(table).encode("utf-8")])
+            if image is not None:
+                out.write("--plot", [image])
         for note in table.notes:
             _say(quiet, f"  {note}")
-        write_table(table, output, sys.stdout)
-        if plot is not None:
-            from cablebend.plots import damping_figure, save
-
-            save(damping_figure(table, desc.name), plot)
         _summary(quiet, "damping", desc.name, cases, f"{values.size} amplitudes, {table.rows} rows", start)
 
     _run(body)
@@ -565,9 +603,10 @@ def deflect(
 
     def body() -> None:
         start = time.perf_counter()
-        from cablebend.io import write_table
+        from cablebend.io import table_text
         from cablebend.tables import DEFLECT_MODELS, deflect_tables
 
+        out = outputs({"-o": output, "--shape-out": shape_out, "--plot": plot}, conductor)
         chosen = _choice("--model", model, DEFLECT_MODELS)
         desc, cases, options = prepare(
             conductor, "sts" if chosen.startswith("ei") else chosen, tension, mu,
@@ -582,10 +621,12 @@ def deflect(
             raise InputError(f"--span-beyond = {span_beyond!r}: outside the allowed range (0, inf) m")
         if cycles < 0:
             raise InputError(f"--cycles = {cycles!r}: outside the allowed range [0, inf)")
-        if elements < 2 or elements > 2000:
-            raise InputError(f"--elements = {elements!r}: outside the allowed range [2, 2000]")
-        if steps < 1:
-            raise InputError(f"--steps = {steps!r}: outside the allowed range [1, inf)")
+        if elements < 2 or elements > MAX_ELEMENTS:
+            raise InputError(f"--elements = {elements!r}: outside the allowed range [2, {MAX_ELEMENTS}]")
+        if steps < 1 or steps > MAX_STEPS:
+            raise InputError(f"--steps = {steps!r}: outside the allowed range [1, {MAX_STEPS}]")
+        if cycles > MAX_CYCLES:
+            raise InputError(f"--cycles = {cycles!r}: outside the allowed range [0, {MAX_CYCLES}]")
         _check_plot(plot)
         bar = _Progress(quiet, f"deflect {desc.name}")
         try:
@@ -594,13 +635,17 @@ def deflect(
             )
         finally:
             bar.stop()
-        write_table(table, output, sys.stdout)
-        if shape_out is not None:
-            write_table(shape, shape_out, sys.stdout)
+        image = None
         if plot is not None:
-            from cablebend.plots import deflect_figure, save
+            from cablebend.plots import deflect_figure, figure_bytes
 
-            save(deflect_figure(table, shape, desc.name, near=min(length, 0.5)), plot)
+            image = figure_bytes(deflect_figure(table, shape, desc.name, near=min(length, 0.5)), plot)
+        with out:
+            out.write("-o", [table_text(table).encode("utf-8")])
+            if shape_out is not None:
+                out.write("--shape-out", [table_text(shape).encode("utf-8")])
+            if image is not None:
+                out.write("--plot", [image])
         for line in summary.lines:
             _say(quiet, f"  {line}")
         what = f"L = {length:g} m, F = {force:g} N, {cycles} cycle(s), {table.rows} rows"
@@ -658,6 +703,7 @@ TEMPLATE_HEADER = """# cablebend conductor description (template written by `cab
 def init(
     name: Annotated[str, typer.Argument(help="Name of the new conductor.")],
     output: OutputOpt = None,
+    force: Annotated[bool, typer.Option("--force", help="Replace an existing -o file.")] = False,
     quiet: QuietOpt = False,
 ) -> None:
     """Write a template conductor description (TOML) that validates as written.
@@ -667,14 +713,14 @@ def init(
 
     def body() -> None:
         from cablebend.conductor import conductor_to_toml, template_conductor
+        from cablebend.io import is_stream
 
+        if output is not None and not force and not is_stream(output) and Path(output).is_file():
+            raise InputError(f"-o = {str(output)!r}: the file exists (an edited conductor?); use --force to replace it")
+        out = outputs({"-o": output})
         text = TEMPLATE_HEADER + conductor_to_toml(template_conductor(name))
-        if output is None:
-            sys.stdout.write(text)
-        else:
-            from cablebend.io import write_text
-
-            write_text(text, output)
+        with out:
+            out.write("-o", [text.encode("utf-8")])
         _say(quiet, f"cablebend init: template '{name}' written{'' if output is None else f' to {output}'}")
 
     _run(body)
@@ -696,15 +742,18 @@ def bench(
     def body() -> None:
         start = time.perf_counter()
         from cablebend.bench import bench_figure, run_bench
-        from cablebend.io import write_table
-        from cablebend.plots import save
+        from cablebend.io import table_text
+        from cablebend.plots import figure_bytes
 
         if output.exists() and not output.is_dir():
             raise InputError(f"-o = {str(output)!r}: not a directory")
         output.mkdir(parents=True, exist_ok=True)
+        out = outputs({"bench.csv": output / "bench.csv", "bench.png": output / "bench.png"})
         table = run_bench(quick)
-        write_table(table, output / "bench.csv", sys.stdout)
-        save(bench_figure(table), output / "bench.png")  # type: ignore[arg-type]
+        image = figure_bytes(bench_figure(table), output / "bench.png")  # type: ignore[arg-type]
+        with out:
+            out.write("bench.csv", [table_text(table).encode("utf-8")])
+            out.write("bench.png", [image])
         _say(quiet, f"cablebend bench: {table.rows} runs, {output / 'bench.csv'} and {output / 'bench.png'}, "
              f"{time.perf_counter() - start:.1f} s")  # fmt: skip
 

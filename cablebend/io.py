@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import math
 import os
+import stat
+import sys
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import TextIO
 
@@ -52,33 +54,186 @@ def table_text(table: Table) -> str:
     return ",".join(table.columns) + "\n" + rows_text(table)
 
 
+#: Temporary files are named ``.NAME.cablebend-PID-RANDOM.tmp`` beside their target; a run
+#: removes those of processes that no longer exist (a SIGKILL during an earlier write).
+TEMP_MARK = ".cablebend-"
+
+
+def _same_file(a: os.stat_result, b: os.stat_result) -> bool:
+    return (a.st_dev, a.st_ino) == (b.st_dev, b.st_ino)
+
+
+def is_stream(path: Path | str | None) -> bool:
+    """True for ``-`` and for any path that is this process's stdout (``/dev/stdout``,
+    ``/proc/self/fd/1``, or the file stdout is redirected to): those are written through the
+    stream, never replaced (``{ cablebend ... -o /dev/stdout; } >> log.txt`` must append)."""
+    if path is None:
+        return False
+    if str(path) == "-":
+        return True
+    try:
+        return _same_file(os.stat(path), os.fstat(1))
+    except OSError:
+        return False
+
+
+def _umask_mode() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
+def _remove_stale(directory: Path, name: str) -> None:
+    """Remove temporaries of this target left by processes that are gone (SIGKILL)."""
+    for stale in directory.glob(f".{name}{TEMP_MARK}*.tmp"):
+        try:
+            pid = int(stale.name[len(f".{name}{TEMP_MARK}") :].split("-", 1)[0])
+        except ValueError:
+            continue
+        if pid == os.getpid():
+            continue
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            stale.unlink(missing_ok=True)
+        except OSError:
+            continue
+
+
+class Outputs:
+    """The files one command writes: validated before any work, written to temporaries beside
+    their targets, and renamed into place only when every output is complete (all or none).
+
+    Validation (InputError, exit 2): each target's folder exists; a target is not a folder and
+    not read-only; no two targets are the same file, and no target is an input (by resolved
+    path and by inode). A target that is stdout (``-``, ``/dev/stdout``) is written through the
+    stream; a target that exists and is not a regular file (``/dev/null``, a FIFO) is written
+    into, at commit. Replaced files keep their mode (new files get the umask's); a replaced
+    file is a new inode, so other hard links to the old one keep the old content.
+
+    Args:
+        targets: Option name -> path (None: not requested; ``-``: stdout).
+        inputs: Files the command reads (conductor, history), which no output may replace.
+        stdout: The text stream for stdout targets.
+    """
+
+    def __init__(
+        self, targets: dict[str, Path | None], inputs: Sequence[Path] = (), stdout: TextIO | None = None
+    ) -> None:
+        from cablebend.errors import InputError
+
+        self.targets = targets
+        self.stdout = stdout if stdout is not None else sys.stdout
+        self._staged: list[tuple[Path, Path]] = []
+        self._direct: list[tuple[Path, bytes]] = []
+        seen: list[tuple[str, Path, os.stat_result | None]] = []
+        for option, path in targets.items():
+            if path is None or is_stream(path):
+                continue
+            shown = str(path)
+            real = Path(os.path.realpath(path))
+            if real.is_dir():
+                raise InputError(f"{option} = {shown!r}: is a folder; give a file name")
+            if not real.parent.is_dir():
+                raise InputError(f"{option} = {shown!r}: the folder {str(real.parent)!r} does not exist")
+            if real.exists() and real.is_file() and not os.access(real, os.W_OK):
+                raise InputError(f"{option} = {shown!r}: the file is read-only; remove it or choose another name")
+            if not real.exists() and not os.access(real.parent, os.W_OK):
+                raise InputError(f"{option} = {shown!r}: the folder {str(real.parent)!r} is not writable")
+            info = os.stat(real) if real.exists() else None
+            for other, other_real, other_info in seen:
+                same = other_real == real or (
+                    info is not None and other_info is not None and _same_file(info, other_info)
+                )
+                if same and (info is None or real.is_file()):
+                    raise InputError(f"{option} = {shown!r}: the same file as {other}; give each output its own name")
+            for source in inputs:
+                source_real = Path(os.path.realpath(source))
+                same = source_real == real
+                if info is not None and source_real.exists():
+                    same = same or _same_file(info, os.stat(source_real))
+                if same and real.is_file():
+                    raise InputError(
+                        f"{option} = {shown!r}: is an input of this command ({str(source)!r}); it would be replaced"
+                    )
+            seen.append((option, real, info))
+
+    def __enter__(self) -> Outputs:
+        return self
+
+    def __exit__(self, kind: object, value: object, traceback: object) -> None:
+        if kind is None:
+            self.commit()
+        else:
+            self.discard()
+
+    def write(self, option: str, chunks: Iterable[bytes]) -> None:
+        """Write one output: to stdout now, else to a temporary that ``commit`` renames."""
+        path = self.targets.get(option)
+        if path is None or is_stream(path):
+            for data in chunks:
+                self.stdout.write(data.decode("utf-8"))
+            self.stdout.flush()
+            return
+        real = Path(os.path.realpath(path))
+        if real.exists() and not real.is_file():  # /dev/null, a FIFO: write into it, at commit
+            self._direct.append((real, b"".join(chunks)))
+            return
+        mode = stat.S_IMODE(os.stat(real).st_mode) if real.exists() else _umask_mode()
+        _remove_stale(real.parent, real.name)
+        handle, temporary = tempfile.mkstemp(
+            prefix=f".{real.name}{TEMP_MARK}{os.getpid()}-", suffix=".tmp", dir=real.parent
+        )
+        self._staged.append((Path(temporary), real))
+        with os.fdopen(handle, "wb") as binary:
+            for data in chunks:
+                binary.write(data)
+            binary.flush()
+            os.fsync(binary.fileno())
+        os.chmod(temporary, mode)
+
+    def commit(self) -> None:
+        """Rename every staged output into place and write the direct ones."""
+        for temporary, final in self._staged:
+            os.replace(temporary, final)
+        self._staged = []
+        for path, data in self._direct:
+            with open(path, "wb") as raw:
+                raw.write(data)
+        self._direct = []
+
+    def discard(self) -> None:
+        """Remove the staged temporaries (a failure, an interrupt): no output is written."""
+        for temporary, _ in self._staged:
+            temporary.unlink(missing_ok=True)
+        self._staged = []
+        self._direct = []
+
+
+def table_chunks(blocks: Iterator[Table], shells: list[Table]) -> Iterator[bytes]:
+    """CSV bytes of a table given as consecutive blocks (header once); fills ``shells`` with
+    each block's columns, notes and warnings (its rows dropped) for the caller's messages."""
+    for number, block in enumerate(blocks):
+        text = rows_text(block)
+        if number == 0:
+            text = ",".join(block.columns) + "\n" + text
+        shells.append(Table(block.columns, notes=block.notes, warnings=block.warnings))
+        yield text.encode("utf-8")
+
+
 def write_table(table: Table, path: Path | None, stdout: TextIO) -> None:
     """Write the CSV to ``path`` atomically (a complete file or none), or to ``stdout``."""
     write_blocks(iter([table]), path, stdout)
 
 
 def write_blocks(blocks: Iterator[Table], path: Path | None, stdout: TextIO) -> list[Table]:
-    """Write a table given as consecutive blocks with the same columns: the header once, then
-    each block as it comes, so that memory stays that of one block. To ``path`` atomically
-    (a failure while a later block is computed leaves no file); to ``stdout`` block by block
-    (a failure there ends the output early and the exit code says so). Returns the blocks'
-    shells (columns, notes, warnings; their rows dropped) for the caller's messages."""
+    """Write a table given as consecutive blocks, memory that of one block (``table_chunks``).
+    To ``path`` atomically (a failure while a later block is computed leaves no file); to
+    ``stdout`` block by block (a failure there ends the output early and the exit code says
+    so). Returns the blocks' shells."""
     shells: list[Table] = []
-
-    def chunks() -> Iterator[bytes]:
-        for number, block in enumerate(blocks):
-            text = rows_text(block)
-            if number == 0:
-                text = ",".join(block.columns) + "\n" + text
-            shells.append(Table(block.columns, notes=block.notes, warnings=block.warnings))
-            yield text.encode("utf-8")
-
-    if path is None:
-        for data in chunks():
-            stdout.write(data.decode("utf-8"))
-        stdout.flush()
-    else:
-        write_chunks(chunks(), path)
+    with Outputs({"-o": path}, stdout=stdout) as out:
+        out.write("-o", table_chunks(blocks, shells))
     return shells
 
 
@@ -89,31 +244,8 @@ def write_text(text: str, path: Path) -> None:
 
 def write_bytes(data: bytes, path: Path) -> None:
     """Write ``data`` to ``path`` atomically; into non-regular files directly."""
-    write_chunks(iter([data]), path)
-
-
-def write_chunks(chunks: Iterator[bytes], path: Path) -> None:
-    """Write the concatenated ``chunks`` to ``path`` atomically; into non-regular files directly."""
-    # Write through symlinks to their target, and straight into anything that is not a
-    # regular file (/dev/null, /dev/stdout, a FIFO): replacing those would destroy them.
-    path = Path(os.path.realpath(path))
-    if path.exists() and not path.is_file():
-        if path.is_dir():
-            raise IsADirectoryError(21, "Is a directory", str(path))
-        with open(path, "wb") as raw:
-            for data in chunks:
-                raw.write(data)
-        return
-    directory = path.parent
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
-    try:
-        with os.fdopen(handle, "wb") as binary:
-            for data in chunks:
-                binary.write(data)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+    with Outputs({"-o": path}) as out:
+        out.write("-o", [data])
 
 
 def read_history(path: Path) -> list[float]:

@@ -133,16 +133,24 @@ def deflect_figure(table: Table, shape: Table, conductor: str, near: float) -> F
     return _finish(fig, conductor)
 
 
-def save(fig: Figure, path: Path) -> None:
-    """Write the figure (format from the extension) and close it."""
+def figure_bytes(fig: Figure, path: Path) -> bytes:
+    """The figure rendered in memory (format from the extension of ``path``), closed: a
+    rendering failure happens before any file is written."""
     import io
 
+    buffer = io.BytesIO()
+    try:
+        fig.savefig(buffer, format=Path(path).suffix.lower().lstrip("."), dpi=120)
+    finally:
+        plt.close(fig)
+    return buffer.getvalue()
+
+
+def save(fig: Figure, path: Path) -> None:
+    """Write the figure (format from the extension) and close it."""
     from cablebend.io import write_bytes
 
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format=Path(path).suffix.lower().lstrip("."), dpi=120)
-    plt.close(fig)
-    write_bytes(buffer.getvalue(), path)
+    write_bytes(figure_bytes(fig, path), path)
 
 
 def line_data(fig: Figure) -> Sequence[tuple[np.ndarray, np.ndarray]]:

@@ -453,8 +453,8 @@ DEFLECT_BAD = [
         ["--length", "1", "--force", "10", "--model", "fem"],
         "--model = 'fem': allowed values are tc, sts, ei-max, ei-min",
     ),
-    (["--length", "1", "--force", "10", "--elements", "1"], "--elements = 1: outside the allowed range [2, 2000]"),
-    (["--length", "1", "--force", "10", "--steps", "0"], "--steps = 0: outside the allowed range [1, inf)"),
+    (["--length", "1", "--force", "10", "--elements", "1"], "--elements = 1: outside the allowed range [2, 10000]"),
+    (["--length", "1", "--force", "10", "--steps", "0"], "--steps = 0: outside the allowed range [1, 10000]"),
     (["--length", "1", "--force", "10", "--span-beyond", "-2"], "--span-beyond = -2.0"),
     (["--length", "1", "--force", "10", "--cycles", "-1"], "--cycles = -1"),
 ]
