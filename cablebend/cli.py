@@ -199,6 +199,9 @@ def _summary(
     quiet: bool, command: str, name: str, cases: list[Case], what: str, start: float, model: str | None = None
 ) -> None:
     """The one-line summary on stderr: command, conductor, model, cases, what ran, wall time."""
+    from cablebend.files import escape
+
+    name = escape(name)
     models = model or ",".join(dict.fromkeys(c.model for c in cases))
     tensions = len({c.tension for c in cases})
     mus = len({c.mu for c in cases})
@@ -213,16 +216,43 @@ def _say(quiet: bool, message: str) -> None:
         print(message, file=sys.stderr)
 
 
+class _Terminated(BaseException):
+    """SIGTERM, raised in the main thread so that pending outputs are discarded (io.Outputs)."""
+
+
+def _terminate(signum: int, frame: object) -> None:  # noqa: ARG001
+    raise _Terminated
+
+
 def _run(action: Callable[[], T]) -> T:
-    """Run a command body; map cablebend errors to one stderr line and an exit code."""
+    """Run a command body; map cablebend errors to one stderr line and an exit code. SIGTERM
+    and Ctrl-C discard the outputs being written (no temporary left) and exit 143 / 130."""
+    import signal
+
+    from cablebend.files import escape
+
+    try:
+        previous = signal.signal(signal.SIGTERM, _terminate)
+    except ValueError:  # not the main thread (embedded use): leave signals alone
+        previous = None
     try:
         return action()
     except CablebendError as error:
-        print(f"cablebend: error: {error}", file=sys.stderr)
+        print(f"cablebend: error: {escape(error)}", file=sys.stderr)
         raise typer.Exit(error.exit_code) from None
     except OSError as error:
-        print(f"cablebend: error: {error.filename or ''}: {error.strerror}", file=sys.stderr)
+        where = escape(error.filename) if error.filename else "output"
+        print(f"cablebend: error: {where}: {error.strerror}", file=sys.stderr)
         raise typer.Exit(2) from None
+    except _Terminated:
+        print("cablebend: terminated; no output written", file=sys.stderr)
+        raise typer.Exit(143) from None
+    except KeyboardInterrupt:
+        print("cablebend: interrupted; no output written", file=sys.stderr)
+        raise typer.Exit(130) from None
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
 
 def _version(value: bool) -> None:
@@ -459,12 +489,24 @@ def loop(
             if energy_out is not None:
                 raise InputError("--energy-out needs cycles (--amplitude); a --history has no closed cycles")
             path_values = read_history(history)
+            from cablebend.tables import MAX_AMPLITUDE, MAX_HISTORY
+
+            if len(path_values) > MAX_HISTORY:
+                raise InputError(f"--history: {len(path_values)} curvatures, more than the {MAX_HISTORY} allowed")
+            if max(abs(v) for v in path_values) > MAX_AMPLITUDE:
+                raise InputError(
+                    f"--history: a curvature beyond the allowed range [-{MAX_AMPLITUDE:g}, {MAX_AMPLITUDE:g}] 1/m"
+                )
         else:
             assert amplitude is not None
-            if not (amplitude > 0.0 and math.isfinite(amplitude)):
-                raise InputError(f"--amplitude = {amplitude!r}: outside the allowed range (0, inf) 1/m")
-            if not math.isfinite(mean):
-                raise InputError(f"--mean = {mean!r}: must be a finite curvature [1/m]")
+            from cablebend.tables import MAX_AMPLITUDE
+
+            if not (0.0 < amplitude <= MAX_AMPLITUDE):
+                raise InputError(f"--amplitude = {amplitude!r}: outside the allowed range (0, {MAX_AMPLITUDE:g}] 1/m")
+            if not abs(mean) <= MAX_AMPLITUDE:
+                raise InputError(
+                    f"--mean = {mean!r}: outside the allowed range [-{MAX_AMPLITUDE:g}, {MAX_AMPLITUDE:g}] 1/m"
+                )
             check_cycle_options(cycles, points_per_cycle)
         import numpy as np
 
@@ -541,7 +583,7 @@ def damping(
         )  # fmt: skip
         warn_admissibility(desc, cases, options)
         values = parse_amplitudes(amplitudes)
-        check_cycle_options(cycles, points_per_cycle, minimum_cycles=2)
+        check_cycle_options(cycles, points_per_cycle, minimum_cycles=2, sections=values.size)
         _check_plot(plot)
         bar = _Progress(quiet, f"damping {desc.name}")
         try:

@@ -55,7 +55,9 @@ Poisson = Annotated[float, AfterValidator(_interval(0.0, 0.5, True, True, ""))]
 LayAngle = Annotated[float, AfterValidator(_interval(0.0, 45.0, True, True, " deg"))]
 Friction = Annotated[float, AfterValidator(_interval(0.0, math.inf, False, True, ""))]
 
-_STRICT = ConfigDict(extra="forbid", frozen=True)
+#: Unknown keys rejected; no coercion: a string or a boolean is not a number (a TOML integer
+#: is still a valid float).
+_STRICT = ConfigDict(extra="forbid", frozen=True, strict=True)
 
 
 class Sources(BaseModel):
@@ -75,7 +77,7 @@ class BearingYield(BaseModel):
     """Bearing yield strength R_cY of one pair of wire materials."""
 
     model_config = _STRICT
-    materials: tuple[str, str] = Field(description="The two materials, in any order.")
+    materials: tuple[str, str] = Field(description="The two materials, in any order.", strict=False)  # a TOML array
     strength_mpa: PositiveMpa = Field(description="Bearing yield strength R_cY [MPa].")
 
 
@@ -287,14 +289,13 @@ def parse_conductor(data: dict[str, Any], origin: str = "<conductor>") -> Conduc
 
 def read_conductor(path: Path) -> Conductor:
     """Read and validate a conductor TOML file; raises InputError (one line)."""
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as error:
-        raise InputError(f"{path}: cannot read the file ({error.strerror})") from None
+    from cablebend.files import CONDUCTOR_LIMIT, escape, read_user_text
+
+    text = read_user_text(path, "conductor file", CONDUCTOR_LIMIT)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
-        raise InputError(f"{path}: invalid TOML: {error}") from None
+        raise InputError(f"{escape(path)}: invalid TOML: {error}") from None
     return parse_conductor(data, str(path))
 
 

@@ -254,23 +254,22 @@ def read_history(path: Path) -> list[float]:
     Raises:
         InputError: unreadable file, a line that is not a finite number, or no value.
     """
-    from cablebend.errors import InputError
+    import re
 
-    try:
-        lines = Path(path).read_text(encoding="utf-8").splitlines()
-    except OSError as error:
-        raise InputError(f"--history = {str(path)!r}: cannot read the file ({error.strerror})") from None
+    from cablebend.errors import InputError
+    from cablebend.files import HISTORY_LIMIT, escape, read_user_text
+
+    lines = read_user_text(Path(path), "--history", HISTORY_LIMIT).splitlines()
+    # A plain decimal number (Python's float() would also take "1_0", "inf", "nan", "  0x1p3").
+    number_form = re.compile(r"[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?")  # unambiguous: linear time
     values = []
     for number, line in enumerate(lines, start=1):
         text = line.split("#", 1)[0].strip()
         if not text:
             continue
-        try:
-            value = float(text)
-        except ValueError:
-            value = math.nan
+        value = float(text) if number_form.fullmatch(text) else math.nan
         if not math.isfinite(value):
-            raise InputError(f"{path}:{number}: {text!r} is not a finite curvature [1/m]")
+            raise InputError(f"{escape(path)}:{number}: {escape(text)!r} is not a finite curvature [1/m]")
         values.append(value)
     if not values:
         raise InputError(f"--history = {str(path)!r}: the file holds no curvature")

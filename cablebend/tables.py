@@ -70,6 +70,16 @@ SHOW_COLUMNS = (
 KAPPA_MIN = 1e-5
 KAPPA_MAX = 0.3
 POINTS = 121
+#: Resource limits, checked before any allocation (docs/cli.md): ``ei`` streams its table, so
+#: its bound is time (3e6 points: 31 s, 139 MB); a loop holds its whole history (8 floats per
+#: section-step: 2e6 steps ~ 200 MB with the CSV).
+MAX_POINTS = 10_000_000
+MAX_CYCLES = 10_000
+MAX_POINTS_PER_CYCLE = 100_000
+MAX_HISTORY = 2_000_000
+MAX_AMPLITUDES = 10_000
+#: Largest curvature amplitude [1/m]: a bend radius of 1 mm, far beyond any conductor.
+MAX_AMPLITUDE = 1000.0
 
 
 @dataclass
@@ -111,8 +121,8 @@ def curvature_grid(kappa_min: float = KAPPA_MIN, kappa_max: float = KAPPA_MAX, p
         raise InputError(f"--kappa-min = {kappa_min!r}: outside the allowed range (0, inf) 1/m")
     if not (kappa_max > kappa_min and math.isfinite(kappa_max)):
         raise InputError(f"--kappa-max = {kappa_max!r}: must be finite and greater than --kappa-min = {kappa_min!r}")
-    if points < 2:
-        raise InputError(f"--points = {points!r}: outside the allowed range [2, inf)")
+    if not 2 <= points <= MAX_POINTS:
+        raise InputError(f"--points = {points!r}: outside the allowed range [2, {MAX_POINTS}]")
     return log_grid(kappa_min, kappa_max, points)
 
 
@@ -274,12 +284,20 @@ DAMPING_COLUMNS = (
 POINTS_PER_CYCLE = 200
 
 
-def check_cycle_options(cycles: int, points_per_cycle: int, minimum_cycles: int = 1) -> None:
-    """Validate ``--cycles`` and ``--points-per-cycle``; raises InputError."""
-    if cycles < minimum_cycles:
-        raise InputError(f"--cycles = {cycles!r}: outside the allowed range [{minimum_cycles}, inf)")
-    if points_per_cycle < 8 or points_per_cycle % 4:
-        raise InputError(f"--points-per-cycle = {points_per_cycle!r}: must be a multiple of 4, at least 8")
+def check_cycle_options(cycles: int, points_per_cycle: int, minimum_cycles: int = 1, sections: int = 1) -> None:
+    """Validate ``--cycles`` and ``--points-per-cycle`` (and their product with the number of
+    sections, the size of the history held) before any allocation; raises InputError."""
+    if not minimum_cycles <= cycles <= MAX_CYCLES:
+        raise InputError(f"--cycles = {cycles!r}: outside the allowed range [{minimum_cycles}, {MAX_CYCLES}]")
+    if points_per_cycle < 8 or points_per_cycle % 4 or points_per_cycle > MAX_POINTS_PER_CYCLE:
+        raise InputError(
+            f"--points-per-cycle = {points_per_cycle!r}: must be a multiple of 4 in [8, {MAX_POINTS_PER_CYCLE}]"
+        )
+    if cycles * points_per_cycle * sections > MAX_HISTORY:
+        raise InputError(
+            f"--cycles x --points-per-cycle x amplitudes = {cycles} x {points_per_cycle} x {sections}: more than "
+            f"the {MAX_HISTORY} section-steps allowed; lower one of them"
+        )
 
 
 def _finite(values: np.ndarray, case: Case, what: str) -> None:
@@ -424,22 +442,30 @@ def damping_table(
 
 
 def parse_amplitudes(text: str) -> np.ndarray:
-    """``FROM:TO:COUNT`` (log-spaced, inclusive) or a comma list of amplitudes [1/m]."""
+    """``FROM:TO:COUNT`` (log-spaced, inclusive) or a comma list of amplitudes [1/m], at most
+    MAX_AMPLITUDES of them, each at most MAX_AMPLITUDE (checked before any allocation)."""
+    from cablebend.files import escape
+
+    shown = escape(text)
+    if len(text) > 100_000 or (":" not in text and text.count(",") >= MAX_AMPLITUDES):
+        raise InputError(
+            f"--amplitudes: more than {MAX_AMPLITUDES} amplitudes; the allowed count is [1, {MAX_AMPLITUDES}]"
+        )
     try:
         if ":" in text:
             start, stop, count = text.split(":")
             lo, hi, n = float(start), float(stop), int(count)
-            if not (0.0 < lo < hi and math.isfinite(hi) and n >= 2):
+            if not (0.0 < lo < hi <= MAX_AMPLITUDE and 2 <= n <= MAX_AMPLITUDES):
                 raise ValueError
             return np.geomspace(lo, hi, n)
         values = np.array([float(v) for v in text.split(",")])
-        if values.size == 0 or not np.all(np.isfinite(values) & (values > 0.0)):
+        if values.size == 0 or not np.all(np.isfinite(values) & (values > 0.0) & (values <= MAX_AMPLITUDE)):
             raise ValueError
         return values
     except ValueError:
         raise InputError(
-            f"--amplitudes = {text!r}: expected FROM:TO:COUNT with 0 < FROM < TO and COUNT >= 2, "
-            "or a comma list of positive curvatures [1/m]"
+            f"--amplitudes = {shown!r}: expected FROM:TO:COUNT with 0 < FROM < TO <= {MAX_AMPLITUDE:g} 1/m and "
+            f"2 <= COUNT <= {MAX_AMPLITUDES}, or a comma list of curvatures in (0, {MAX_AMPLITUDE:g}] 1/m"
         ) from None
 
 

@@ -106,7 +106,7 @@ BAD_OPTIONS = [
     (["--tc-reading", "x"], "--tc-reading = 'x': allowed values are paper, compatible"),
     (["--kappa-min", "0"], "--kappa-min = 0.0: outside the allowed range (0, inf) 1/m"),
     (["--kappa-max", "1e-6"], "--kappa-max = 1e-06: must be finite and greater than --kappa-min"),
-    (["--points", "1"], "--points = 1: outside the allowed range [2, inf)"),
+    (["--points", "1"], "--points = 1: outside the allowed range [2, 10000000]"),
 ]
 
 
@@ -338,9 +338,9 @@ def test_damping_table() -> None:
 
 
 LOOP_BAD = [
-    (["--amplitude", "0"], "--amplitude = 0.0: outside the allowed range (0, inf) 1/m"),
+    (["--amplitude", "0"], "--amplitude = 0.0: outside the allowed range (0, 1000] 1/m"),
     (["--amplitude", "0.01", "--points-per-cycle", "30"], "--points-per-cycle = 30: must be a multiple of 4"),
-    (["--amplitude", "0.01", "--cycles", "0"], "--cycles = 0: outside the allowed range [1, inf)"),
+    (["--amplitude", "0.01", "--cycles", "0"], "--cycles = 0: outside the allowed range [1, 10000]"),
     (
         ["--amplitude", "0.01", "--compliance-scale", "-1"],
         "--compliance-scale = -1.0: outside the allowed range [0, 100]",

@@ -1,0 +1,68 @@
+"""Reading the user's files safely: regular files only, a size cap, strict UTF-8 (no I/O
+beyond that; no numpy, so that `validate` and `conductors` stay light).
+
+Every failure is an InputError (exit 2) naming the option or file, what is wrong and what is
+allowed, never a traceback: a FIFO without a writer would hang, ``/dev/zero`` would exhaust
+memory, a UTF-16 or binary file would raise UnicodeDecodeError.
+"""
+
+from __future__ import annotations
+
+import os
+import stat
+from pathlib import Path
+
+from cablebend.errors import InputError
+
+#: Largest conductor description read [bytes] (the shipped ones are ~3 kB).
+CONDUCTOR_LIMIT = 1 << 20
+#: Largest curvature history read [bytes] (about 4 million values of 25 characters).
+HISTORY_LIMIT = 100 << 20
+
+
+def escape(text: object) -> str:
+    """``text`` with control characters (terminal escape sequences, newlines) shown as escapes,
+    for echoing user strings (conductor names, file names) in one-line messages."""
+    value = str(text)
+    if value.isprintable():
+        return value
+    return "".join(ch if ch.isprintable() else ch.encode("unicode_escape").decode("ascii") for ch in value)
+
+
+def read_user_text(path: Path, what: str, limit: int) -> str:
+    """The UTF-8 text of a regular file of at most ``limit`` bytes.
+
+    Args:
+        path: The file.
+        what: How the message names it (``--history``, ``conductor file``).
+        limit: Size cap [bytes].
+
+    Raises:
+        InputError: not a regular file, too large, unreadable, not UTF-8, or binary (NUL bytes).
+    """
+    shown = escape(path)
+    try:
+        info = os.stat(path)
+    except OSError as error:
+        raise InputError(f"{what} {shown!r}: cannot read the file ({error.strerror})") from None
+    if not stat.S_ISREG(info.st_mode):
+        kind = "a folder" if stat.S_ISDIR(info.st_mode) else "not a regular file (a device, FIFO or socket)"
+        raise InputError(f"{what} {shown!r}: {kind}; give a text file")
+    if info.st_size > limit:
+        raise InputError(f"{what} {shown!r}: {info.st_size} bytes, more than the {limit} allowed")
+    try:
+        with open(path, "rb") as handle:
+            data = handle.read(limit + 1)
+    except OSError as error:
+        raise InputError(f"{what} {shown!r}: cannot read the file ({error.strerror})") from None
+    if len(data) > limit:
+        raise InputError(f"{what} {shown!r}: more than the {limit} bytes allowed")
+    if b"\x00" in data:
+        raise InputError(f"{what} {shown!r}: binary data (NUL bytes); give a UTF-8 text file")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise InputError(
+            f"{what} {shown!r}: not UTF-8 text (byte 0x{data[error.start]:02x} at offset {error.start}); "
+            "save it as UTF-8"
+        ) from None
