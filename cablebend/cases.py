@@ -15,7 +15,8 @@ from dataclasses import dataclass
 from cablebend.errors import InputError
 from cablebend.section import MODELS, ModelName
 
-_FORCE = re.compile(r"^\s*([0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(kN|N|MN)?\s*$")
+#: A number (one unambiguous form, so matching is linear in the text) and an optional unit.
+_FORCE = re.compile(r"^\s*((?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?)\s*(kN|N|MN)?\s*$")
 _UNITS = {None: None, "N": 1.0, "kN": 1e3, "MN": 1e6}
 
 
@@ -34,6 +35,14 @@ class Case:
     tension: float
     tension_rts: float
     mu: float
+
+
+#: Smallest tension, as a fraction of RTS: below, the contact pressures underflow toward the
+#: subnormal range (the H -> 0 limit is tested in the library, not run from the CLI) [-].
+MIN_TENSION_RTS = 1e-9
+#: Largest friction coefficient: far beyond any metal pair (0.1-1.5); mu -> inf is tested in the
+#: library [-].
+MAX_MU = 10.0
 
 
 def _items(text: str, option: str) -> list[str]:
@@ -64,9 +73,9 @@ def parse_tensions(text: str, rts: float) -> list[tuple[float, float]]:
         unit = _UNITS[match.group(2)]
         tension = value * rts if unit is None else value * unit
         fraction = tension / rts
-        if not (0.0 < fraction < 1.0 and math.isfinite(fraction)):
+        if not (MIN_TENSION_RTS <= fraction < 1.0 and math.isfinite(fraction)):
             raise InputError(
-                f"--tension = {item!r} is {fraction:.4g} RTS: outside the allowed range (0, 1) RTS "
+                f"--tension = {item!r} is {fraction:.4g} RTS: outside the allowed range [{MIN_TENSION_RTS:g}, 1) RTS "
                 f"(RTS = {rts / 1e3:g} kN)"
             )
         result.append((tension, fraction))
@@ -83,8 +92,8 @@ def parse_mus(text: str | None, default: float) -> list[float]:
             value = float(item)
         except ValueError:
             raise InputError(f"--mu = {item!r}: expected a number in [0, inf)") from None
-        if not (value >= 0.0 and math.isfinite(value)):
-            raise InputError(f"--mu = {item!r}: outside the allowed range [0, inf) (mu = 0 is frictionless)")
+        if not (0.0 <= value <= MAX_MU):
+            raise InputError(f"--mu = {item!r}: outside the allowed range [0, {MAX_MU:g}] (mu = 0 is frictionless)")
         result.append(value)
     return result
 

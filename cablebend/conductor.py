@@ -47,13 +47,21 @@ def _interval(lo: float, hi: float, lo_open: bool, hi_open: bool, unit: str) -> 
     return check
 
 
-Positive = Annotated[float, AfterValidator(_interval(0.0, math.inf, True, True, ""))]
-PositiveMm = Annotated[float, AfterValidator(_interval(0.0, math.inf, True, True, " mm"))]
-PositiveGpa = Annotated[float, AfterValidator(_interval(0.0, math.inf, True, True, " GPa"))]
-PositiveMpa = Annotated[float, AfterValidator(_interval(0.0, math.inf, True, True, " MPa"))]
+# Physical ranges (issue 11/12: 1e308 moduli, 1e-100 diameters, 207e9 "GPa" and 0.087 "deg"
+# were accepted): wide enough for any conductor or wire rope, narrow enough to catch a wrong
+# unit (Pa or MPa for GPa, N for kN, radians for degrees) and to keep every derived number finite.
+Positive = Annotated[float, AfterValidator(_interval(0.01, 1e5, False, False, " kN"))]
+PositiveMm = Annotated[float, AfterValidator(_interval(0.05, 50.0, False, False, " mm"))]
+LengthMm = Annotated[float, AfterValidator(_interval(1.0, 1e5, False, False, " mm"))]
+RadiusMm = Annotated[float, AfterValidator(_interval(0.05, 1000.0, False, False, " mm"))]
+PositiveGpa = Annotated[float, AfterValidator(_interval(1.0, 1000.0, False, False, " GPa"))]
+PositiveMpa = Annotated[float, AfterValidator(_interval(1.0, 20000.0, False, False, " MPa"))]
 Poisson = Annotated[float, AfterValidator(_interval(0.0, 0.5, True, True, ""))]
-LayAngle = Annotated[float, AfterValidator(_interval(0.0, 45.0, True, True, " deg"))]
-Friction = Annotated[float, AfterValidator(_interval(0.0, math.inf, False, True, ""))]
+LayAngle = Annotated[float, AfterValidator(_interval(1.0, 45.0, False, True, " deg"))]
+Friction = Annotated[float, AfterValidator(_interval(0.0, 10.0, False, False, ""))]
+#: Largest number of helical layers and of wires in one layer.
+MAX_LAYERS = 12
+MAX_WIRES = 150
 
 #: Unknown keys rejected; no coercion: a string or a boolean is not a number (a TOML integer
 #: is still a valid float).
@@ -95,22 +103,24 @@ class WireLayer(BaseModel):
     """One helical layer of identical wires; give ``lay_angle_deg`` or ``lay_length_mm``."""
 
     model_config = _STRICT
-    wire_count: Annotated[int, AfterValidator(lambda n: _count(n))] = Field(description="Wires in the layer, >= 3.")
+    wire_count: Annotated[int, AfterValidator(lambda n: _count(n))] = Field(
+        description="Wires in the layer, in [3, 150]."
+    )
     wire_diameter_mm: PositiveMm = Field(description="Wire diameter [mm].")
     youngs_modulus_gpa: PositiveGpa = Field(description="Young's modulus [GPa].")
     poisson_ratio: Poisson = Field(description="Poisson ratio, in (0, 0.5).")
     lay_angle_deg: LayAngle | None = Field(default=None, description="Lay angle from the cable axis, in (0, 45) deg.")
-    lay_length_mm: PositiveMm | None = Field(default=None, description="Lay length (pitch) [mm], instead of the angle.")
+    lay_length_mm: LengthMm | None = Field(default=None, description="Lay length (pitch) [mm], instead of the angle.")
     lay_direction: Literal["left", "right"] = Field(description="Lay direction; adjacent layers must differ.")
-    lay_radius_mm: PositiveMm | None = Field(
+    lay_radius_mm: RadiusMm | None = Field(
         default=None, description="Radius of the wire axes [mm]; default: touching the layer below."
     )
     material: str = Field(description="Material name.")
 
 
 def _count(n: int) -> int:
-    if n < 3:
-        raise ValueError(f"{n!r} is outside the allowed range [3, inf) wires")
+    if not 3 <= n <= MAX_WIRES:
+        raise ValueError(f"{n!r} is outside the allowed range [3, {MAX_WIRES}] wires")
     return n
 
 
@@ -128,7 +138,9 @@ class Conductor(BaseModel):
     bearing_yield: list[BearingYield] = Field(default_factory=list, description="R_cY per material pair.")
     sources: Sources = Field(description="Where each figure comes from ([sources] table).")
     core: Core = Field(description="The straight core wire ([core] table).")
-    layers: list[WireLayer] = Field(min_length=1, description="Helical layers, innermost first.")
+    layers: list[WireLayer] = Field(
+        min_length=1, max_length=MAX_LAYERS, description="Helical layers, innermost first (at most 12)."
+    )
 
     @model_validator(mode="after")
     def _construction(self) -> Conductor:
@@ -236,10 +248,12 @@ def check_construction(conductor: Conductor) -> None:
             radius_mm = touching
         if lay.lay_length_mm is not None:
             angle = math.degrees(math.atan(2.0 * math.pi * radius_mm / lay.lay_length_mm))
-            if not 0.0 < angle < 45.0:
+            if not 1.0 <= angle < 45.0:
+                longest = 2.0 * math.pi * radius_mm / math.tan(math.radians(1.0))
                 raise ValueError(
                     f"{where}.lay_length_mm = {lay.lay_length_mm!r} gives a lay angle of {angle:.3g} deg, "
-                    f"outside the allowed range (0, 45) deg (lay length > {2.0 * math.pi * radius_mm:.4g} mm)"
+                    f"outside the allowed range [1, 45) deg (lay length in ({2.0 * math.pi * radius_mm:.4g}, "
+                    f"{longest:.4g}] mm)"
                 )
         d = lay.wire_diameter_mm
         ratio = d / (2.0 * radius_mm)
@@ -254,6 +268,24 @@ def check_construction(conductor: Conductor) -> None:
                 f"{where}.lay_direction = {lay.lay_direction!r} is the same as layers[{i - 1}]: "
                 "same-direction lay is outside the model (allowed: the opposite of the layer below)"
             )
+    # The RTS against the metal it comes from: a mean wire stress RTS / (total wire area) outside
+    # 10 ... 4000 MPa is a unit error (N for kN gives 1000x), not a conductor.
+    area_mm2 = (
+        math.pi
+        / 4.0
+        * (
+            conductor.core.wire_diameter_mm**2
+            + sum(lay.wire_count * lay.wire_diameter_mm**2 for lay in conductor.layers)
+        )
+    )
+    stress = conductor.rated_tensile_strength_kn * 1e3 / area_mm2
+    if not 10.0 <= stress <= 4000.0:
+        low, high = 10.0 * area_mm2 / 1e3, 4000.0 * area_mm2 / 1e3
+        raise ValueError(
+            f"rated_tensile_strength_kn = {conductor.rated_tensile_strength_kn!r} is a mean wire stress of "
+            f"{stress:.4g} MPa over {area_mm2:.4g} mm2 of wire; allowed range [{low:.4g}, {high:.4g}] kN "
+            "(10-4000 MPa; a unit error?)"
+        )
 
 
 def _location(loc: tuple[int | str, ...]) -> str:

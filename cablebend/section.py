@@ -353,7 +353,8 @@ class SectionLaw:
         ear = lay.youngs_modulus * lay.wire_area * lay.lay_radius * math.cos(lay.lay_angle) ** 2
         sin_psi = np.abs(np.sin(phi))
         psi = np.arcsin(np.minimum(sin_psi, 1.0))
-        g = np.where(s_i >= 0.0, np.expm1(lam * psi), -np.expm1(-lam * psi))
+        with np.errstate(over="ignore"):  # mu -> inf: exp overflows to inf, the wire never slips
+            g = np.where(s_i >= 0.0, np.expm1(lam * psi), -np.expm1(-lam * psi))
         with np.errstate(divide="ignore", invalid="ignore"):
             kappa_s = np.where(sin_psi > 1e-12, t_tilde * g / (ear * sin_psi), lam * t_tilde / ear)
         return self._tension_guard(kappa_s, float(t0[i]), s_i)

@@ -78,7 +78,7 @@ def test_tension_absolute_or_fraction(spec: str, newtons: float | None) -> None:
     code, out, err = run("ei", "cardinal", "--tension", spec, "--points", "2", "-q")
     if newtons is None:
         assert code == 2
-        assert "--tension = '39104'" in err and "(0, 1) RTS" in err
+        assert "--tension = '39104'" in err and "[1e-09, 1) RTS" in err
         return
     assert code == 0
     first = rows(out)[0]
@@ -93,13 +93,13 @@ def test_quiet_silences_stderr() -> None:
 
 
 BAD_OPTIONS = [
-    (["--tension", "1.0"], "--tension = '1.0' is 1 RTS: outside the allowed range (0, 1) RTS"),
-    (["--tension", "0"], "outside the allowed range (0, 1) RTS"),
+    (["--tension", "1.0"], "--tension = '1.0' is 1 RTS: outside the allowed range [1e-09, 1) RTS"),
+    (["--tension", "0"], "outside the allowed range [1e-09, 1) RTS"),
     (["--tension", "-5kN"], "--tension = '-5kN'"),
-    (["--tension", "200kN"], "outside the allowed range (0, 1) RTS"),
+    (["--tension", "200kN"], "outside the allowed range [1e-09, 1) RTS"),
     (["--tension", "abc"], "expected a fraction of RTS"),
     (["--tension", "0.1,,0.2"], "comma-separated"),
-    (["--mu", "-0.1"], "--mu = '-0.1': outside the allowed range [0, inf)"),
+    (["--mu", "-0.1"], "--mu = '-0.1': outside the allowed range [0, 10]"),
     (["--mu", "x"], "--mu = 'x': expected a number"),
     (["--model", "fem"], "--model = 'fem': allowed values are tc, sts, both"),
     (["--slip-criterion", "global"], "--slip-criterion = 'global': allowed values are local, cumulative"),
@@ -138,7 +138,7 @@ def test_bad_conductor_file_exit_2_for_every_command(tmp_path: Path, command: st
     assert out == ""
     assert (
         err.strip()
-        == f"cablebend: error: {path}: layers[2].lay_angle_deg = 50.0 is outside the allowed range (0, 45) deg"
+        == f"cablebend: error: {path}: layers[2].lay_angle_deg = 50.0 is outside the allowed range [1, 45) deg"
     )
 
 

@@ -93,27 +93,32 @@ def mutate(path: str, value: Any) -> dict[str, Any]:
 
 #: Every rejected case: (key path, value, fragments the one-line message must contain).
 BAD_CASES = [
-    ("core.wire_diameter_mm", 0.0, ["core.wire_diameter_mm = 0.0", "(0, inf) mm"]),
-    ("layers.1.wire_diameter_mm", -3.32, ["layers[1].wire_diameter_mm = -3.32", "(0, inf) mm"]),
-    ("layers.0.youngs_modulus_gpa", 0.0, ["layers[0].youngs_modulus_gpa = 0.0", "(0, inf) GPa"]),
+    ("core.wire_diameter_mm", 0.0, ["core.wire_diameter_mm = 0.0", "[0.05, 50] mm"]),
+    ("layers.1.wire_diameter_mm", -3.32, ["layers[1].wire_diameter_mm = -3.32", "[0.05, 50] mm"]),
+    ("layers.0.youngs_modulus_gpa", 0.0, ["layers[0].youngs_modulus_gpa = 0.0", "[1, 1000] GPa"]),
+    ("layers.0.youngs_modulus_gpa", 207e9, ["layers[0].youngs_modulus_gpa = 207000000000.0", "[1, 1000] GPa"]),
     ("core.youngs_modulus_gpa", -1.0, ["core.youngs_modulus_gpa = -1.0", "GPa"]),
     ("layers.2.poisson_ratio", 0.5, ["layers[2].poisson_ratio = 0.5", "(0, 0.5)"]),
     ("core.poisson_ratio", 0.0, ["core.poisson_ratio = 0.0", "(0, 0.5)"]),
-    ("layers.2.lay_angle_deg", 45.0, ["layers[2].lay_angle_deg = 45.0", "(0, 45) deg"]),
-    ("layers.0.lay_angle_deg", 0.0, ["layers[0].lay_angle_deg = 0.0", "(0, 45) deg"]),
-    ("layers.3.lay_angle_deg", -5.0, ["layers[3].lay_angle_deg = -5.0", "(0, 45) deg"]),
+    ("layers.2.lay_angle_deg", 45.0, ["layers[2].lay_angle_deg = 45.0", "[1, 45) deg"]),
+    ("layers.0.lay_angle_deg", 0.0, ["layers[0].lay_angle_deg = 0.0", "[1, 45) deg"]),
+    ("layers.0.lay_angle_deg", 0.087, ["layers[0].lay_angle_deg = 0.087", "[1, 45) deg"]),
+    ("layers.3.lay_angle_deg", -5.0, ["layers[3].lay_angle_deg = -5.0", "[1, 45) deg"]),
     ("layers.1.wire_count", 13, ["layers[1].wire_count = 13", "do not fit", "[3, 12]"]),
     ("layers.0.wire_count", 7, ["layers[0].wire_count = 7", "[3, 6]"]),
-    ("layers.0.wire_count", 2, ["layers[0].wire_count = 2", "[3, inf)"]),
+    ("layers.0.wire_count", 2, ["layers[0].wire_count = 2", "[3, 150]"]),
+    ("layers.0.wire_count", "6", ["layers[0].wire_count = '6'", "valid integer"]),
+    ("layers.0.youngs_modulus_gpa", True, ["layers[0].youngs_modulus_gpa = True", "valid number"]),
     (
         "layers.2.lay_direction",
         "right",
         ["layers[2].lay_direction = 'right'", "same-direction lay is outside the model"],
     ),
     ("layers.2.lay_direction", "up", ["layers[2].lay_direction = 'up'", "'left' or 'right'"]),
-    ("friction_coefficient", -0.1, ["friction_coefficient = -0.1", "[0, inf)"]),
-    ("rated_tensile_strength_kn", 0.0, ["rated_tensile_strength_kn = 0.0", "(0, inf)"]),
-    ("default_bearing_yield_mpa", 0.0, ["default_bearing_yield_mpa = 0.0", "(0, inf) MPa"]),
+    ("friction_coefficient", -0.1, ["friction_coefficient = -0.1", "[0, 10]"]),
+    ("rated_tensile_strength_kn", 0.0, ["rated_tensile_strength_kn = 0.0", "[0.01, 100000] kN"]),
+    ("rated_tensile_strength_kn", 15040.0, ["rated_tensile_strength_kn = 15040.0", "mean wire stress", "unit error"]),
+    ("default_bearing_yield_mpa", 0.0, ["default_bearing_yield_mpa = 0.0", "[1, 20000] MPa"]),
     ("layers.1.colour", "red", ["layers[1].colour", "unknown key"]),
     ("colour", "red", ["colour", "unknown key"]),
     ("core.material", None, ["core.material", "required key is missing"]),
@@ -139,7 +144,7 @@ def test_bad_input_is_one_clear_line(path: str, value: Any, fragments: list[str]
 def test_lay_length_outside_angle_range_is_rejected() -> None:
     data = mutate("layers.3.lay_angle_deg", None)
     data["layers"][3]["lay_length_mm"] = 50.0  # 2 pi R = 83.6 mm: angle above 45 deg
-    with pytest.raises(InputError, match=r"layers\[3\]\.lay_length_mm = 50\.0 gives a lay angle of .* \(0, 45\) deg"):
+    with pytest.raises(InputError, match=r"layers\[3\]\.lay_length_mm = 50\.0 gives a lay angle of .* \[1, 45\) deg"):
         parse_conductor(data, "bad.toml")
 
 
@@ -186,7 +191,8 @@ def test_property_toml_round_trip_of_generated_conductors(
             }
         )
     data = cardinal_data()
-    data.update(friction_coefficient=mu, layers=layers)
+    area = math.pi / 4.0 * (d_core**2 + sum(lay["wire_count"] * d**2 for lay in layers))  # type: ignore[operator]
+    data.update(friction_coefficient=mu, layers=layers, rated_tensile_strength_kn=0.3 * area)  # 300 MPa
     data["core"]["wire_diameter_mm"] = d_core
     try:
         desc = parse_conductor(data)
