@@ -19,7 +19,10 @@ from cablebend.tables import Table
 
 
 def format_value(value: object) -> str:
-    """A CSV cell: floats as ``repr`` (shortest round trip), booleans as true/false.
+    """A CSV cell: floats as ``repr`` (shortest round trip), booleans as true/false, text
+    quoted as RFC 4180 asks (a comma, quote or line break inside) and neutralised where a
+    spreadsheet would read it as a formula (a leading ``=``, ``+``, ``-``, ``@``, tab or CR gets
+    a ``'``; names come from users' conductor files).
 
     NaN marks "not applicable" (e.g. point-contact columns of a line contact) and is
     written as an empty cell; analysis results are checked finite before they get here.
@@ -30,13 +33,22 @@ def format_value(value: object) -> str:
         if math.isnan(value):
             return ""
         return repr(value)
-    return str(value)
+    text = str(value)
+    if text[:1] in ("=", "+", "-", "@", "\t", "\r"):
+        text = "'" + text
+    if any(ch in text for ch in ',"\r\n'):
+        text = '"' + text.replace('"', '""') + '"'
+    return text
 
 
 def column_cells(values: list[object]) -> list[str]:
     """The cells of one column (``format_value`` of each), column-wise: a column of floats, the
     common case, is formatted by one ``repr`` per value without per-cell type dispatch."""
     if values and all(type(v) is float for v in values):
+        if any(v in (math.inf, -math.inf) for v in values):
+            from cablebend.errors import AnalysisError
+
+            raise AnalysisError("a result is infinite; nothing was written: report the conductor file and the command")
         return ["" if v != v else repr(v) for v in values]  # v != v: NaN, an empty cell
     return [format_value(v) for v in values]
 

@@ -253,7 +253,10 @@ def show_table(cable: Cable, cases: Sequence[Case], options: ModelOptions) -> Ta
                 bearing_yield_mpa=contact.bearing_yield / 1e6,
                 yielded=contact.yielded,
                 eta=contact.eta,
-                first_slip_curvature_1_per_m=first_slip[contact.layer - 1],
+                # A layer that never slips has no first slip: an empty cell (NaN), never "inf".
+                first_slip_curvature_1_per_m=first_slip[contact.layer - 1]
+                if math.isfinite(first_slip[contact.layer - 1])
+                else math.nan,
                 ei_min_n_m2=law.ei_min,
                 ei_max_n_m2=law.ei_max,
                 ei_initial_n_m2=initial,
