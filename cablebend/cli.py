@@ -235,8 +235,15 @@ def _run(action: Callable[[], T]) -> T:
         previous = signal.signal(signal.SIGTERM, _terminate)
     except ValueError:  # not the main thread (embedded use): leave signals alone
         previous = None
+    import warnings
+
     try:
-        return action()
+        with warnings.catch_warnings():
+            # numpy's RuntimeWarnings (overflow to inf, 0/0) are handled where they arise: every
+            # result is checked finite before it is written; they must not leak to stderr.
+            warnings.simplefilter("ignore", RuntimeWarning)
+            warnings.simplefilter("ignore", UserWarning)  # matplotlib's layout notes on long labels
+            return action()
     except CablebendError as error:
         print(f"cablebend: error: {escape(error)}", file=sys.stderr)
         raise typer.Exit(error.exit_code) from None

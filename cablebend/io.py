@@ -148,6 +148,9 @@ class Outputs:
                 raise InputError(f"{option} = {shown!r}: is a folder; give a file name")
             if not real.parent.is_dir():
                 raise InputError(f"{option} = {shown!r}: the folder {str(real.parent)!r} does not exist")
+            link = Path(path)
+            if link.is_symlink() and link.lstat().st_uid != os.getuid():
+                raise InputError(f"{option} = {shown!r}: a symbolic link owned by another user; not followed")
             if real.exists() and real.is_file() and not os.access(real, os.W_OK):
                 raise InputError(f"{option} = {shown!r}: the file is read-only; remove it or choose another name")
             if not real.exists() and not os.access(real.parent, os.W_OK):
@@ -210,8 +213,11 @@ class Outputs:
             os.replace(temporary, final)
         self._staged = []
         for path, data in self._direct:
-            with open(path, "wb") as raw:
-                raw.write(data)
+            try:
+                with open(path, "wb") as raw:
+                    raw.write(data)
+            except OSError as error:  # name the user's path (-o /dev/full said ": No space left")
+                raise OSError(error.errno, error.strerror, str(path)) from None
         self._direct = []
 
     def discard(self) -> None:

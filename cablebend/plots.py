@@ -41,7 +41,7 @@ def cases(table: Table, conductor: str = "") -> Iterator[tuple[str, dict[str, np
     for key in seen:
         rows = [i for i, k in enumerate(keys) if k == key]
         model, tension, fraction, mu = (str(v) for v in key)
-        prefix = f"{conductor} " if conductor else ""
+        prefix = f"{plain(conductor)} " if conductor else ""
         label = f"{prefix}{model}, H = {float(tension) / 1e3:.3g} kN ({float(fraction):.0%} RTS), mu = {float(mu):g}"
         columns = {
             name: np.array([table.data[name][i] for i in rows]) for name in table.columns if name not in KEY_COLUMNS
@@ -49,8 +49,17 @@ def cases(table: Table, conductor: str = "") -> Iterator[tuple[str, dict[str, np
         yield label, columns
 
 
+def plain(text: str) -> str:
+    """A user string (a conductor name) safe as a matplotlib label: control characters escaped
+    and every ``$`` escaped, so that no mathtext is parsed (a name such as ``a$\\sqrt{$b`` would
+    raise after the CSV was written)."""
+    from cablebend.files import escape
+
+    return escape(text).replace("$", r"\$")
+
+
 def _finish(fig: Figure, conductor: str) -> Figure:
-    fig.suptitle(f"cablebend — {conductor}")
+    fig.suptitle(f"cablebend — {plain(conductor)}")
     fig.tight_layout()
     return fig
 
@@ -139,8 +148,12 @@ def figure_bytes(fig: Figure, path: Path) -> bytes:
     import io
 
     buffer = io.BytesIO()
+    kind = Path(path).suffix.lower().lstrip(".")
+    # Reproducible files: a fixed SVG hash salt and no date in the metadata.
+    metadata = {"Date": None} if kind == "svg" else {"Software": None}
     try:
-        fig.savefig(buffer, format=Path(path).suffix.lower().lstrip("."), dpi=120)
+        with plt.rc_context({"svg.hashsalt": "cablebend"}):
+            fig.savefig(buffer, format=kind, dpi=120, metadata=metadata)
     finally:
         plt.close(fig)
     return buffer.getvalue()

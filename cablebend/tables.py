@@ -584,6 +584,8 @@ def deflect_tables(
                 moment_n_m=result.section_moment[row],
             )
         areas = [loop_area(result.force, result.deflection, rows) for rows in path.closed]
+        if model.startswith("ei"):  # a linear beam has no loop: its computed area is rounding
+            areas = [0.0 for _ in areas]
         if areas and min(areas) < 0.0:
             paper = model == "tc" and options.tc_reading == "paper"
             why = (

@@ -346,3 +346,39 @@ def test_property_perturbed_conductors_validate_or_exit_2_cleanly(path: tuple[ob
         assert result.stdout == "" and len(result.stderr.strip().splitlines()) == 1
     else:
         assert "nan" not in result.stdout and "inf" not in result.stdout
+
+
+def test_a_full_device_names_the_path() -> None:
+    if not Path("/dev/full").exists():
+        pytest.skip("no /dev/full")
+    result = runner.invoke(app, ["ei", "cardinal", "--points", "3", "-q", "-o", "/dev/full"])
+    assert result.exit_code == 2
+    assert result.stderr.strip() == "cablebend: error: /dev/full: No space left on device"
+
+
+def test_svg_plots_are_reproducible_and_names_are_not_mathtext(folder: Path) -> None:
+    data = tomllib.loads(cardinal_text())
+    data["name"] = "a$\\invalidcommand$b" + "\\sqrt{" * 50
+    (folder / "m.toml").write_text(tomli_w.dumps(data), encoding="utf-8")
+    cwd = os.getcwd()
+    os.chdir(folder)
+    try:
+        for name in ("one.svg", "two.svg"):
+            result = runner.invoke(app, ["ei", "m.toml", "--points", "5", "-q", "-o", "t.csv", "--plot", name])
+            assert result.exit_code == 0, result.stderr
+    finally:
+        os.chdir(cwd)
+    assert (folder / "one.svg").read_bytes() == (folder / "two.svg").read_bytes()
+
+
+def test_a_linear_beam_has_no_loop_to_check() -> None:
+    """deflect --model ei-max at 600-800 elements exited 1 on a rounding-level 'negative loop area'."""
+    result = runner.invoke(app, ["deflect", "cardinal", "--length", "1", "--force", "300", "--model", "ei-max",
+                                 "--elements", "700", "--cycles", "1", "-q"])  # fmt: skip
+    assert result.exit_code == 0, result.stderr
+
+
+def test_no_numpy_warning_reaches_stderr() -> None:
+    result = runner.invoke(app, ["ei", "cardinal", "--mu", "10", "--slip-criterion", "cumulative", "--points", "5"])
+    assert result.exit_code == 0
+    assert "Warning" not in result.stderr and "site-packages" not in result.stderr
