@@ -179,6 +179,8 @@ class BeamResult:
         nodal_w: (steps, nodes) deflections [m]; nodal_slope: (steps, nodes) w' [-]; x_nodes [m].
         iterations: Newton iterations of each reported step (summed over bisections).
         full_stick_sections: Sections that never left full stick (StS closed form), or -1.
+        clamp_tensions: Wire tension increments Delta T of the clamp section at each step
+            (steps, wires) [N], or None for a constant-EI section.
     """
 
     force: FloatArray
@@ -194,6 +196,7 @@ class BeamResult:
     x_nodes: FloatArray
     iterations: np.ndarray
     full_stick_sections: int = -1
+    clamp_tensions: FloatArray | None = None
 
 
 class Beam:
@@ -431,6 +434,7 @@ class Beam:
         w_out = np.zeros((steps, self.nodes))
         t_out = np.zeros((steps, self.nodes))
         iterations = np.zeros(steps, dtype=int)
+        clamp: list[FloatArray] = []
         previous = 0.0
         start = self.section.update(state, np.zeros(n_sec))
         moment_c = start.moment
@@ -455,6 +459,8 @@ class Beam:
             previous = target
             kappa_out[i] = state.kappa
             moment_out[i] = moment_c
+            if getattr(state, "delta", None) is not None:
+                clamp.append(np.array(state.delta[0], dtype=np.float64))
             w_out[i] = u[0::2]
             t_out[i] = u[1::2]
             iterations[i] = total_iter
@@ -476,6 +482,7 @@ class Beam:
             x_nodes=self.mesh.x,
             iterations=iterations,
             full_stick_sections=-1 if getattr(state, "full_stick", None) is None else int(np.sum(state.full_stick)),
+            clamp_tensions=np.array(clamp) if len(clamp) == steps else None,
         )
 
 

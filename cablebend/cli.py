@@ -704,6 +704,104 @@ def deflect(
 
 
 @app.command()
+def stress(
+    conductor: ConductorArg,
+    tension: TensionOpt = "0.26",
+    yb: Annotated[
+        str | None, typer.Option("--yb", help="Peak-to-peak bending amplitudes Y_b: 0.2mm,0.5mm (bare numbers in m).")
+    ] = None,
+    yb_range: Annotated[str | None, typer.Option("--yb-range", help="FROM:TO:COUNT, e.g. 0.1mm:1mm:10.")] = None,
+    x: Annotated[str, typer.Option("--x", help="Measuring point from the last point of contact.")] = "89mm",
+    limit: Annotated[
+        str | None, typer.Option("--limit", help="S-N limit: sbl (CIGRE Safe Border Line, multi-layer ACSR).")
+    ] = None,
+    cycles_to_failure: Annotated[
+        float, typer.Option("--cycles-to-failure", help="Cycles N for the limit (default 5e8).")
+    ] = 5e8,
+    mu: MuOpt = None,
+    model: ModelOpt = "tc",
+    slip_criterion: CriterionOpt = "cumulative",
+    tc_reading: ReadingOpt = "compatible",
+    interface: InterfaceOpt = "inner",
+    compliance_scale: ScaleOpt = 1.0,
+    pressure_form: PressureOpt = "balance",
+    ellipticity: EllipticityOpt = "approx",
+    mindlin: MindlinOpt = "one-body",
+    bearing_yield: YieldOpt = True,
+    phase_deg: PhaseOpt = None,
+    elements: Annotated[int, typer.Option("--elements", help="Beam elements (half before the measuring point).")] = 80,
+    steps: Annotated[int, typer.Option("--steps", help="Load steps per quarter cycle.")] = 5,
+    output: OutputOpt = None,
+    plot: PlotOpt = None,
+    quiet: QuietOpt = False,
+) -> None:
+    """Fatigue at the clamp: Y_b -> outer-wire stress, Poffenberger-Swart and the section law side by side.
+
+    Example: cablebend stress cardinal --tension 0.20 --yb 0.2mm,0.5mm --limit sbl
+    """
+
+    def body() -> None:
+        start = time.perf_counter()
+        from cablebend.io import table_text
+        from cablebend.tables import MAX_YB, parse_lengths, stress_table
+
+        out = outputs({"-o": output, "--plot": plot}, conductor)
+        desc, cases, options = prepare(
+            conductor, model, tension, mu,
+            slip_criterion, tc_reading, interface, compliance_scale, pressure_form, ellipticity, mindlin, bearing_yield,
+            phase_deg,
+        )  # fmt: skip
+        if (yb is None) == (yb_range is None):
+            raise InputError("give exactly one of --yb A[,B...] or --yb-range FROM:TO:COUNT")
+        amplitudes = parse_lengths(yb if yb is not None else str(yb_range), "--yb" if yb else "--yb-range", MAX_YB)
+        point = float(parse_lengths(x, "--x", 10.0)[0])
+        if limit not in (None, "sbl"):
+            raise InputError(f"--limit = {limit!r}: allowed values are sbl")
+        if not 1.0 <= cycles_to_failure <= 1e12:
+            raise InputError(f"--cycles-to-failure = {cycles_to_failure!r}: outside the allowed range [1, 1e12]")
+        if not 8 <= elements <= MAX_ELEMENTS:
+            raise InputError(f"--elements = {elements!r}: outside the allowed range [8, {MAX_ELEMENTS}]")
+        if not 1 <= steps <= 1000:
+            raise InputError(f"--steps = {steps!r}: outside the allowed range [1, 1000]")
+        _check_plot(plot)
+        warn_admissibility(desc, cases, options)
+        from cablebend.stress import amplitude_at_limit, sbl_stress
+
+        allowed = sbl_stress(cycles_to_failure) if limit == "sbl" else None
+        bar = _Progress(quiet, f"stress {desc.name}")
+        try:
+            table = stress_table(desc.to_cable(), cases, options, amplitudes, point, allowed, elements, steps, bar)
+        finally:
+            bar.stop()
+        image = None
+        if plot is not None:
+            from cablebend.plots import figure_bytes, stress_figure
+
+            image = figure_bytes(stress_figure(table, desc.name), plot)
+        with out:
+            out.write("-o", [table_text(table).encode("utf-8")])
+            if image is not None:
+                out.write("--plot", [image])
+        if allowed is not None:
+            import numpy as np
+
+            for case in cases:
+                rows = [i for i in range(table.rows) if table.data["tension_n"][i] == case.tension
+                        and table.data["model"][i] == case.model and table.data["mu"][i] == case.mu]  # fmt: skip
+                y = np.array([table.data["yb_m"][i] for i in rows])
+                ps = amplitude_at_limit(
+                    y, np.array([table.data["stress_ps_ei_min_mpa"][i] for i in rows]), allowed / 1e6
+                )
+                law = amplitude_at_limit(y, np.array([table.data["stress_total_mpa"][i] for i in rows]), allowed / 1e6)
+                sbl = f"the Safe Border Line ({allowed / 1e6:.4g} MPa at {cycles_to_failure:g} cycles)"
+                _say(quiet, f"  {case.model} at {case.tension_rts:.4g} RTS: {sbl} is reached at Y_b = {ps * 1e3:.4g} mm "
+                     f"(PS, EI_min) and {law * 1e3:.4g} mm (section law, total); nan: outside the amplitudes computed")  # fmt: skip
+        _summary(quiet, "stress", desc.name, cases, f"{amplitudes.size} amplitudes at x = {point:g} m", start)
+
+    _run(body)
+
+
+@app.command()
 def compare(
     new: Annotated[Path, typer.Argument(help="The new CSV table.")],
     reference: Annotated[Path, typer.Argument(help="The reference CSV table.")],

@@ -49,6 +49,26 @@ def cases(table: Table, conductor: str = "") -> Iterator[tuple[str, dict[str, np
         yield label, columns
 
 
+def stress_figure(table: Table, conductor: str) -> Figure:
+    """Clamp stress against Y_b: the section law's total and bending stress, the
+    Poffenberger–Swart lines (EI_min, EI_max) and the limit, if any."""
+    fig, ax = plt.subplots(figsize=(7.0, 4.5))
+    for label, col in cases(table, conductor):
+        yb = col["yb_m"] * 1e3
+        (line,) = ax.plot(yb, col["stress_total_mpa"], "o-", ms=3, label=f"{label}: section law, total")
+        ax.plot(yb, col["stress_bending_mpa"], ":", color=line.get_color(), label=f"{label}: bending only")
+        ax.plot(yb, col["stress_ps_ei_min_mpa"], "--", color=line.get_color(), lw=0.8, label=f"{label}: PS, EI_min")
+        ax.plot(yb, col["stress_ps_ei_max_mpa"], "-.", color=line.get_color(), lw=0.8, label=f"{label}: PS, EI_max")
+        limit = col["limit_stress_mpa"]
+        if np.all(np.isfinite(limit)):
+            ax.axhline(float(limit[0]), color="k", lw=1.0, label="limit (Safe Border Line)")
+    ax.set_xlabel("bending amplitude Y_b, peak to peak [mm]")
+    ax.set_ylabel("stress amplitude [MPa]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    return _finish(fig, conductor)
+
+
 def plain(text: str) -> str:
     """A user string (a conductor name) safe as a matplotlib label: control characters escaped
     and every ``$`` escaped, so that no mathtext is parsed (a name such as ``a$\\sqrt{$b`` would

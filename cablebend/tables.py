@@ -610,3 +610,117 @@ def deflect_tables(
             f"{int(result.iterations.sum())} Newton iterations"
         )
     return table, shape, summary
+
+
+STRESS_COLUMNS = (
+    *KEY_COLUMNS,
+    "yb_m",
+    "x_m",
+    "force_n",
+    "stress_ps_ei_min_mpa",
+    "stress_ps_ei_max_mpa",
+    "stress_ps_secant_mpa",
+    "clamp_curvature_1_per_m",
+    "stress_bending_mpa",
+    "stress_axial_mpa",
+    "stress_total_mpa",
+    "limit_stress_mpa",
+)
+#: Defaults of ``stress``: beam elements (half of them between the clamp and the measuring
+#: point) and load steps per quarter cycle (docs/stress.md: constant EI within 2.1e-6 of
+#: Poffenberger–Swart at 80 elements).
+STRESS_ELEMENTS = 80
+STRESS_STEPS = 5
+#: Largest bending amplitude Y_b accepted [m] and number of amplitudes.
+MAX_YB = 0.05
+MAX_YB_COUNT = 200
+
+
+def parse_lengths(text: str, option: str, upper: float) -> np.ndarray:
+    """Lengths from ``0.2mm,0.5mm`` / ``2e-4`` (bare numbers in m) or ``FROM:TO:COUNT``
+    (linearly spaced, units on FROM and TO), each in (0, upper] [m]."""
+    import re
+
+    from cablebend.files import escape
+
+    form = re.compile(r"^\s*((?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?)\s*(mm|m)?\s*$")
+
+    def one(item: str) -> float:
+        match = form.match(item)
+        if match is None:
+            raise InputError(f"{option} = {escape(item)!r}: expected a length such as 0.5mm or 5e-4 (m)")
+        value = float(match.group(1)) * (1e-3 if match.group(2) == "mm" else 1.0)
+        if not 0.0 < value <= upper:
+            raise InputError(f"{option} = {escape(item)!r}: outside the allowed range (0, {upper * 1e3:g}] mm")
+        return value
+
+    if len(text) > 10_000:
+        raise InputError(f"{option}: too long; at most {MAX_YB_COUNT} values")
+    if ":" in text:
+        parts = text.split(":")
+        if len(parts) != 3 or not parts[2].strip().isdigit():
+            raise InputError(f"{option} = {escape(text)!r}: expected FROM:TO:COUNT, e.g. 0.1mm:1mm:10")
+        lo, hi, count = one(parts[0]), one(parts[1]), int(parts[2])
+        if not (lo < hi and 2 <= count <= MAX_YB_COUNT):
+            raise InputError(f"{option} = {escape(text)!r}: need FROM < TO and 2 <= COUNT <= {MAX_YB_COUNT}")
+        return np.linspace(lo, hi, count)
+    items = text.split(",")
+    if len(items) > MAX_YB_COUNT:
+        raise InputError(f"{option}: {len(items)} values, more than the {MAX_YB_COUNT} allowed")
+    return np.array([one(item) for item in items])
+
+
+def stress_table(
+    cable: Cable,
+    cases: Sequence[Case],
+    options: ModelOptions,
+    yb: np.ndarray,
+    x: float,
+    limit: float | None = None,
+    elements: int = STRESS_ELEMENTS,
+    steps: int = STRESS_STEPS,
+    progress: Callable[[int, int], None] | None = None,
+) -> Table:
+    """Clamp stresses against the bending amplitude Y_b for every case (docs/stress.md).
+
+    Args:
+        yb: Peak-to-peak amplitudes at the measuring point [m].
+        x: Measuring point from the last point of contact [m].
+        limit: Allowed idealised stress amplitude (e.g. the Safe Border Line) [Pa], or None.
+    """
+    from cablebend.stress import clamp_stresses
+
+    table = Table(STRESS_COLUMNS)
+    outer = cable.layers[-1]
+    total = len(cases) * yb.size
+    for number, case in enumerate(cases):
+        law = _law(cable, case, options)
+        section = beam_section(law, case.model)
+        for k, amplitude in enumerate(yb):
+            if progress is not None:
+                progress(number * yb.size + k, total)
+            r = clamp_stresses(
+                law, section, case.tension, float(amplitude), x, elements, steps, outer.youngs_modulus,
+                outer.wire_diameter,
+            )  # fmt: skip
+            values = [r.force, r.ps_ei_min, r.ps_ei_max, r.ps_secant, r.clamp_curvature, r.bending, r.axial, r.total]
+            if not all(math.isfinite(v) for v in values):
+                raise AnalysisError(
+                    f"{case.model} at {case.tension_rts:.4g} RTS: non-finite stress at Y_b = {amplitude:g} m; "
+                    "use more --steps or a smaller Y_b"
+                )
+            table.extend(
+                **_keys(case),
+                yb_m=float(amplitude),
+                x_m=x,
+                force_n=r.force,
+                stress_ps_ei_min_mpa=r.ps_ei_min / 1e6,
+                stress_ps_ei_max_mpa=r.ps_ei_max / 1e6,
+                stress_ps_secant_mpa=r.ps_secant / 1e6,
+                clamp_curvature_1_per_m=r.clamp_curvature,
+                stress_bending_mpa=r.bending / 1e6,
+                stress_axial_mpa=r.axial / 1e6,
+                stress_total_mpa=r.total / 1e6,
+                limit_stress_mpa=math.nan if limit is None else limit / 1e6,
+            )
+    return table

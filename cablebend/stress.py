@@ -1,0 +1,197 @@
+"""Fatigue at the clamp: bending amplitude Y_b -> outer-wire stress (pipeline stage 6).
+
+SI inside: lengths [m], forces [N], stresses [Pa], curvature [1/m]. No I/O. Derivation and
+assumptions: docs/stress.md.
+
+* **Poffenberger–Swart** (1965; IEEE 1966 measuring convention): a tensioned beam of constant
+  EI clamped at the last point of contact x = 0 bends near the clamp as
+  w(x) = theta (x - (1 - e^{-p x}) / p), p = sqrt(T / EI) [1/m], theta the slope far from the
+  clamp (the exact semi-infinite solution of EI w'''' - T w'' = 0 with w(0) = w'(0) = 0). The
+  peak-to-peak amplitude at x is Y_b = 2 w(x), the clamp curvature p theta and the outer-wire
+  bending stress E_a d_a p theta / 2, hence the idealised stress sigma_a = K Y_b with
+
+      K = E_a d_a p^2 / (4 (e^{-p x} - 1 + p x))   [Pa/m],
+
+  evaluated by convention with EI = EI_min. Limits: p x -> 0 gives K -> E_a d_a / (2 x^2)
+  (no tension), p x -> inf gives K -> E_a d_a p / (4 x).
+* **The section law at the clamp**: the bending test of `cablebend.beam` (clamp at 0, the
+  load far away at L >> 1/p, the free-end solution of notes §10 whose near field is exactly
+  the shape above), driven in displacement: the force F is solved so that the stabilised
+  cycle's peak w(x) equals Y_b / 2, then the clamp section gives the curvature amplitude and,
+  wire by wire, the tension increments Delta T: the outer wire's stress amplitude from its
+  own bending E_a d_a kappa / 2 plus its axial part Delta T / A, for the most loaded wire.
+* **Safe Border Line** (CIGRE SC22 WG04, 1979/1985; EPRI Orange Book, "Fatigue of overhead
+  conductors"): the idealised (PS) stress amplitude a multi-layer ACSR withstands for N
+  cycles, sigma_a = 450 N^{-0.2} MPa for N <= 2e7 and 263 N^{-0.17} MPa beyond.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from cablebend.errors import AnalysisError, InputError
+from cablebend.geometry import FloatArray
+
+#: Measuring point of vibration recorders: 89 mm (3.5 in) from the last point of contact
+#: (IEEE Committee Report 1966, standardisation of conductor vibration measurements) [m].
+MEASURING_POINT = 0.089
+#: Span beyond the clamp, in units of the largest 1/p (EI_max): the near field of the free-end
+#: solution differs from the semi-infinite one by ~e^{-2 p L} (e^{-60} here).
+SPAN_IN_LAYERS = 30.0
+#: Relative tolerance of the displacement control (w(x) = Y_b / 2): the beam's own Newton
+#: tolerance (1e-7 of the load) makes w noisy at ~1e-8, so tighter would chase noise [-].
+DISPLACEMENT_RTOL = 1e-7
+#: First element at the clamp, in units of min(x, 1/p with EI_min): the clamp curvature
+#: converges at order 2 in it (measured with constant EI: within 2.1e-6 of the closed form at
+#: 80 elements for p x = 0.05 ... 88, x = 0.01 ... 1 m; 0.001 gives no better).
+CLAMP_ELEMENT = 0.002
+MAX_SECANT_STEPS = 40
+
+
+def ps_factor(youngs_modulus: float, diameter: float, tension: float, ei: float, x: float) -> float:
+    """Poffenberger–Swart K [Pa/m] (module docstring; Poffenberger & Swart 1965).
+
+    Args:
+        youngs_modulus: E_a of the outer-layer wire [Pa].
+        diameter: d_a of the outer-layer wire [m].
+        tension: T [N].
+        ei: Bending stiffness [N m^2] (EI_min by convention).
+        x: Measuring point from the last point of contact [m].
+    """
+    p = math.sqrt(tension / ei)
+    px = p * x
+    # e^{-px} - 1 + px without cancellation at small px (its series is px^2/2 - px^3/6 ...).
+    denominator = math.expm1(-px) + px if px > 1e-3 else px * px * (0.5 - px / 6.0 + px * px / 24.0)
+    return youngs_modulus * diameter * p * p / (4.0 * denominator)
+
+
+def sbl_stress(cycles: float) -> float:
+    """CIGRE Safe Border Line for multi-layer ACSR: allowed idealised stress amplitude [Pa]
+    after ``cycles`` cycles (450 N^-0.2 MPa up to 2e7 cycles, 263 N^-0.17 MPa beyond)."""
+    if cycles <= 2e7:
+        return float(450e6 * cycles**-0.2)
+    return float(263e6 * cycles**-0.17)
+
+
+@dataclass(frozen=True)
+class ClampStress:
+    """Stresses at the clamp for one bending amplitude (SI).
+
+    Attributes:
+        yb: Peak-to-peak bending amplitude Y_b at the measuring point [m].
+        force: Force amplitude that produces it in the stabilised cycle [N].
+        ps_ei_min / ps_ei_max / ps_secant: Poffenberger–Swart stress with EI_min, EI_max and
+            the section law's secant EI at the clamp curvature amplitude [Pa].
+        clamp_curvature: Curvature amplitude at the clamp [1/m].
+        bending: Outer wire's own bending stress amplitude E_a d_a kappa / 2 [Pa].
+        axial: Its axial stress amplitude Delta T / A, most loaded outer wire [Pa].
+        total: bending + axial for that wire [Pa].
+    """
+
+    yb: float
+    force: float
+    ps_ei_min: float
+    ps_ei_max: float
+    ps_secant: float
+    clamp_curvature: float
+    bending: float
+    axial: float
+    total: float
+
+
+def clamp_stresses(law: object, section: object, tension: float, yb: float, x: float, elements: int, steps: int,
+                   outer_modulus: float, outer_diameter: float) -> ClampStress:  # fmt: skip
+    """Displacement-controlled bending test at amplitude Y_b and its clamp stresses.
+
+    Args:
+        law: The monotonic ``SectionLaw`` (for EI bounds, wire layers and the secant EI).
+        section: The beam's section model (``HysteresisLaw`` or ``ConstantSection``).
+        tension: T [N]. yb: Y_b peak to peak [m]. x: measuring point [m].
+        elements: Beam elements. steps: load steps per quarter cycle.
+        outer_modulus: E_a [Pa]. outer_diameter: d_a [m].
+
+    Raises:
+        InputError: a measuring point that is not inside the span.
+        AnalysisError: the displacement control did not converge.
+    """
+    from cablebend.beam import Beam, BeamResult, LoadPath, Mesh, graded_nodes, load_path
+
+    ei_min, ei_max = float(law.ei_min), float(law.ei_max)  # type: ignore[attr-defined]
+    span = SPAN_IN_LAYERS * math.sqrt(ei_max / tension)
+    if not 0.0 < x < span:
+        raise InputError(f"--x = {x!r} m: outside the allowed range (0, {span:.4g}) m (the span modelled)")
+    near = max(4, elements // 2)
+    first = CLAMP_ELEMENT * min(x, math.sqrt(ei_min / tension))
+    nodes = np.concatenate([graded_nodes(x, near, first), x + graded_nodes(span - x, elements - near, first)[1:]])
+    mesh = Mesh(nodes, int(nodes.size - 1), False)
+    beam = Beam(section, tension, mesh)  # type: ignore[arg-type]
+    measure = near  # node index of x
+
+    def peak(force: float) -> tuple[float, tuple[BeamResult, LoadPath]]:
+        path = load_path(force, 2, steps)
+        result = beam.run(path.force)
+        a, b = path.closed[-1]
+        w = result.nodal_w[a - 1 : b, measure]
+        return 0.5 * (float(np.max(w)) - float(np.min(w))), (result, path)
+
+    target = 0.5 * yb
+    # First guess: the constant-EI_max free-end solution, w(x) ~ (F/T)(x - (1 - e^{-px})/p).
+    p = math.sqrt(tension / ei_max)
+    f0 = target * tension / max(x - (-math.expm1(-p * x)) / p, 1e-300)
+    f1 = f0 * 1.05
+    w0, _ = peak(f0)
+    w1, run = peak(f1)
+    for _ in range(MAX_SECANT_STEPS):
+        if abs(w1 - target) <= DISPLACEMENT_RTOL * target:
+            break
+        slope = (w1 - w0) / (f1 - f0) if f1 != f0 else 0.0
+        if not slope > 0.0 and abs(w1 - target) <= 10.0 * DISPLACEMENT_RTOL * target:
+            break  # at the beam's noise floor
+        if not slope > 0.0:
+            raise AnalysisError(f"Y_b = {yb:g} m: the amplitude does not grow with the force; try fewer --steps")
+        f0, w0 = f1, w1
+        f1 = f1 + (target - w1) / slope
+        w1, run = peak(f1)
+    else:
+        raise AnalysisError(f"Y_b = {yb:g} m: displacement control did not converge; use more --steps")
+    result, path = run
+    a, b = path.closed[-1]
+    rows = slice(a - 1, b)
+    kappa = result.clamp_curvature[rows]
+    kappa_amp = 0.5 * (float(np.max(kappa)) - float(np.min(kappa)))
+    bending = outer_modulus * outer_diameter * kappa_amp / 2.0
+    axial = 0.0
+    if result.clamp_tensions is not None:
+        wires = law.wires  # type: ignore[attr-defined]
+        outer = wires.layer == int(np.max(wires.layer))
+        area = math.pi * outer_diameter**2 / 4.0
+        tensions = result.clamp_tensions[rows][:, outer]
+        axial = float(np.max(0.5 * (np.max(tensions, axis=0) - np.min(tensions, axis=0)))) / area
+    secant = float(law.evaluate(np.array([kappa_amp])).ei_secant[0]) if kappa_amp > 0.0 else ei_max  # type: ignore[attr-defined]
+    return ClampStress(
+        yb=yb,
+        force=f1,
+        ps_ei_min=ps_factor(outer_modulus, outer_diameter, tension, ei_min, x) * yb,
+        ps_ei_max=ps_factor(outer_modulus, outer_diameter, tension, ei_max, x) * yb,
+        ps_secant=ps_factor(outer_modulus, outer_diameter, tension, secant, x) * yb,
+        clamp_curvature=kappa_amp,
+        bending=bending,
+        axial=axial,
+        total=bending + axial,
+    )
+
+
+def amplitude_at_limit(yb: FloatArray, stress: FloatArray, limit: float) -> float:
+    """Y_b at which a stress that grows with Y_b reaches ``limit`` (linear interpolation on the
+    computed amplitudes; nan when the limit lies outside them) [m]."""
+    yb, stress = np.asarray(yb, dtype=np.float64), np.asarray(stress, dtype=np.float64)
+    order = np.argsort(yb)
+    yb, stress = yb[order], stress[order]
+    above = np.flatnonzero(stress >= limit)
+    if above.size == 0 or above[0] == 0:
+        return float(yb[0]) if above.size and stress[0] == limit else math.nan
+    i = int(above[0])
+    return float(yb[i - 1] + (limit - stress[i - 1]) * (yb[i] - yb[i - 1]) / (stress[i] - stress[i - 1]))
