@@ -794,8 +794,9 @@ def stress(
                 )
                 law = amplitude_at_limit(y, np.array([table.data["stress_total_mpa"][i] for i in rows]), allowed / 1e6)
                 sbl = f"the Safe Border Line ({allowed / 1e6:.4g} MPa at {cycles_to_failure:g} cycles)"
-                _say(quiet, f"  {case.model} at {case.tension_rts:.4g} RTS: {sbl} is reached at Y_b = {ps * 1e3:.4g} mm "
-                     f"(PS, EI_min) and {law * 1e3:.4g} mm (section law, total); nan: outside the amplitudes computed")  # fmt: skip
+                where = f"Y_b = {ps * 1e3:.4g} mm (PS, EI_min) and {law * 1e3:.4g} mm (section law, total)"
+                _say(quiet, f"  {case.model} at {case.tension_rts:.4g} RTS: {sbl} is reached at {where}; "
+                     "nan: outside the amplitudes computed")  # fmt: skip
         _summary(quiet, "stress", desc.name, cases, f"{amplitudes.size} amplitudes at x = {point:g} m", start)
 
     _run(body)

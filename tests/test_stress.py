@@ -1,0 +1,117 @@
+"""Fatigue at the clamp: Poffenberger–Swart (1965), the displacement-controlled bending test,
+the Safe Border Line, and the `stress` command."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from support import shipped_cable
+from typer.testing import CliRunner
+
+from cablebend.beam import ConstantSection
+from cablebend.cli import app
+from cablebend.hysteresis import HysteresisLaw
+from cablebend.section import SectionLaw
+from cablebend.stress import amplitude_at_limit, clamp_stresses, ps_factor, sbl_stress
+
+#: Constant EI against the closed form: the clamp curvature (first Lobatto point) converges
+#: at order 2 in the clamp element; at the default 80 elements the measured worst over
+#: p x = 0.05 ... 88 and x = 0.01 ... 1 m is 2.1e-6 (docs/stress.md).
+PS_RTOL = 3e-6
+#: Same quantity two ways in floating point.
+ROUNDING_RTOL = 1e-12
+
+CABLE = shipped_cable("cardinal")
+TENSION = 0.26 * CABLE.rated_tensile_strength
+OUTER = CABLE.layers[-1]
+E, D = OUTER.youngs_modulus, OUTER.wire_diameter
+
+
+def test_poffenberger_swart_limits() -> None:
+    """px -> 0: K -> E d / (2 x^2) (no tension); px -> inf: K -> E d p / (4 x)."""
+    x = 0.089
+    small = ps_factor(E, D, 1e-6, 1800.0, x)
+    assert small == pytest.approx(E * D / (2.0 * x * x), rel=1e-5)
+    p = math.sqrt(1e7 / 28.0)
+    large = ps_factor(E, D, 1e7, 28.0, x)
+    assert large == pytest.approx(E * D * p / (4.0 * x) / (1.0 - 1.0 / (p * x)), rel=1e-9)
+    assert large == pytest.approx(E * D * p / (4.0 * x), rel=2.0 / (p * x))
+
+
+def test_poffenberger_swart_series_branch_is_continuous() -> None:
+    """The small-px series and the expm1 form agree where they meet (px = 1e-3)."""
+    ei = TENSION * (0.089 / 1e-3) ** 2  # px = 1e-3 exactly
+    below = ps_factor(E, D, TENSION, ei * (1 + 1e-9), 0.089)
+    above = ps_factor(E, D, TENSION, ei * (1 - 1e-9), 0.089)
+    assert below == pytest.approx(above, rel=1e-6)
+
+
+@pytest.mark.parametrize("ei", [28.3, 200.0, 1800.0, 5.0])
+@pytest.mark.parametrize("x", [0.01, 0.089, 0.3])
+def test_constant_ei_displacement_controlled_beam_reproduces_poffenberger_swart(ei: float, x: float) -> None:
+    law = SectionLaw(CABLE, TENSION, 0.5, "sts")
+    r = clamp_stresses(law, ConstantSection(ei), TENSION, 0.5e-3, x, 80, 4, E, D)
+    assert r.bending == pytest.approx(ps_factor(E, D, TENSION, ei, x) * 0.5e-3, rel=PS_RTOL)
+    assert r.axial == 0.0  # no wires in a constant-EI section
+
+
+def test_sts_below_first_slip_is_the_ei_max_closed_form() -> None:
+    law = SectionLaw(CABLE, TENSION, 0.5, "sts")
+    r = clamp_stresses(law, HysteresisLaw(law), TENSION, 0.05e-3, 0.089, 80, 4, E, D)
+    assert r.clamp_curvature < law.first_slip_either_sense
+    assert r.bending == pytest.approx(r.ps_ei_max, rel=PS_RTOL)
+
+
+def test_large_amplitude_tends_to_the_ei_min_closed_form() -> None:
+    """Fully slipped at the clamp, M ~ EI_min kappa plus a bounded frozen-tension moment: the
+    ratio to PS with EI_min falls towards 1 from above (measured 1.126 / 1.044 / 1.015)."""
+    law = SectionLaw(CABLE, TENSION, 0.5, "sts")
+    ratios = [
+        clamp_stresses(law, HysteresisLaw(law), TENSION, yb, 0.089, 80, 4, E, D).bending
+        / ps_factor(E, D, TENSION, law.ei_min, 0.089)
+        / yb
+        for yb in (2e-3, 5e-3, 10e-3)
+    ]
+    assert ratios[0] > ratios[1] > ratios[2] > 1.0
+    assert ratios[2] < 1.03
+
+
+def test_default_law_lies_between_the_bounds_at_small_amplitude() -> None:
+    law = SectionLaw(CABLE, TENSION, 0.5, "tc")
+    r = clamp_stresses(law, HysteresisLaw(law), TENSION, 0.05e-3, 0.089, 40, 3, E, D)
+    assert r.ps_ei_max < r.bending < r.ps_ei_min
+    assert r.total >= r.bending and math.isfinite(r.total)
+
+
+def test_safe_border_line_is_continuous_and_decreasing() -> None:
+    """CIGRE SBL, multi-layer ACSR: 450 N^-0.2 MPa up to 2e7 cycles, 263 N^-0.17 MPa beyond.
+    The two branches, with these rounded constants, step by 3.3 % at 2e7 (15.60 -> 15.09 MPa)."""
+    assert sbl_stress(2e7) / sbl_stress(2e7 * (1 + 1e-12)) == pytest.approx(1.033, abs=0.001)
+    assert sbl_stress(1e6) > sbl_stress(1e8) > sbl_stress(1e10)
+    assert sbl_stress(5e8) == pytest.approx(263e6 * 5e8**-0.17, rel=ROUNDING_RTOL)
+
+
+def test_amplitude_at_limit_interpolates() -> None:
+    import numpy as np
+
+    assert amplitude_at_limit(np.array([1.0, 2.0, 3.0]), np.array([10.0, 20.0, 30.0]), 25.0) == pytest.approx(2.5)
+    assert math.isnan(amplitude_at_limit(np.array([1.0, 2.0]), np.array([10.0, 20.0]), 30.0))
+
+
+def test_stress_command_csv_and_limits() -> None:
+    import csv
+
+    runner = CliRunner()
+    result = runner.invoke(app, ["stress", "cardinal", "--model", "sts", "--yb", "0.1mm,0.3mm", "--limit", "sbl",
+                                 "--elements", "40", "--steps", "3"])  # fmt: skip
+    assert result.exit_code == 0, result.stderr
+    rows = list(csv.DictReader(result.stdout.splitlines()))
+    assert [float(r["yb_m"]) for r in rows] == [1e-4, 3e-4]
+    assert all(float(r["stress_total_mpa"]) >= float(r["stress_bending_mpa"]) for r in rows)
+    assert float(rows[0]["limit_stress_mpa"]) == pytest.approx(sbl_stress(5e8) / 1e6, rel=ROUNDING_RTOL)
+    assert "Safe Border Line" in result.stderr
+    bad = runner.invoke(app, ["stress", "cardinal", "--yb", "0.1mm", "--x", "100m"])
+    assert bad.exit_code == 2 and "--x" in bad.stderr
+    none = runner.invoke(app, ["stress", "cardinal"])
+    assert none.exit_code == 2 and "--yb" in none.stderr
