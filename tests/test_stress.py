@@ -115,3 +115,16 @@ def test_stress_command_csv_and_limits() -> None:
     assert bad.exit_code == 2 and "--x" in bad.stderr
     none = runner.invoke(app, ["stress", "cardinal"])
     assert none.exit_code == 2 and "--yb" in none.stderr
+
+
+def test_stress_plot_is_written_with_the_table(tmp_path: object) -> None:
+    from pathlib import Path
+
+    target = Path(str(tmp_path))
+    runner = CliRunner()
+    result = runner.invoke(app, ["stress", "cardinal", "--model", "sts", "--yb-range", "0.1mm:0.3mm:2", "--limit", "sbl",
+                                 "--elements", "20", "--steps", "2", "-q", "-o", str(target / "s.csv"),
+                                 "--plot", str(target / "s.png")])  # fmt: skip
+    assert result.exit_code == 0, result.stderr
+    assert (target / "s.png").read_bytes()[:4] == b"\x89PNG"
+    assert (target / "s.csv").read_text(encoding="utf-8").startswith("model,")
