@@ -103,7 +103,7 @@ class ClampStress:
 
 
 def clamp_stresses(law: object, section: object, tension: float, yb: float, x: float, elements: int, steps: int,
-                   outer_modulus: float, outer_diameter: float) -> ClampStress:  # fmt: skip
+                   outer_modulus: float, outer_diameter: float, guess: float | None = None) -> ClampStress:  # fmt: skip
     """Displacement-controlled bending test at amplitude Y_b and its clamp stresses.
 
     Args:
@@ -112,6 +112,8 @@ def clamp_stresses(law: object, section: object, tension: float, yb: float, x: f
         tension: T [N]. yb: Y_b peak to peak [m]. x: measuring point [m].
         elements: Beam elements. steps: load steps per quarter cycle.
         outer_modulus: E_a [Pa]. outer_diameter: d_a [m].
+        guess: A first force amplitude [N] (e.g. scaled from the previous amplitude of a sweep);
+            default the constant-EI_max solution.
 
     Raises:
         InputError: a measuring point that is not inside the span.
@@ -140,8 +142,8 @@ def clamp_stresses(law: object, section: object, tension: float, yb: float, x: f
     target = 0.5 * yb
     # First guess: the constant-EI_max free-end solution, w(x) ~ (F/T)(x - (1 - e^{-px})/p).
     p = math.sqrt(tension / ei_max)
-    f0 = target * tension / max(x - (-math.expm1(-p * x)) / p, 1e-300)
-    f1 = f0 * 1.05
+    f0 = guess if guess is not None and guess > 0.0 else target * tension / max(x - (-math.expm1(-p * x)) / p, 1e-300)
+    f1 = f0 * 1.02
     w0, _ = peak(f0)
     w1, run = peak(f1)
     for _ in range(MAX_SECANT_STEPS):

@@ -696,13 +696,17 @@ def stress_table(
     for number, case in enumerate(cases):
         law = _law(cable, case, options)
         section = beam_section(law, case.model)
+        previous: tuple[float, float] | None = None
         for k, amplitude in enumerate(yb):
             if progress is not None:
                 progress(number * yb.size + k, total)
+            # The force of the previous amplitude, scaled: the secant then starts close.
+            guess = None if previous is None else previous[1] * float(amplitude) / previous[0]
             r = clamp_stresses(
                 law, section, case.tension, float(amplitude), x, elements, steps, outer.youngs_modulus,
-                outer.wire_diameter,
+                outer.wire_diameter, guess,
             )  # fmt: skip
+            previous = (float(amplitude), r.force)
             values = [r.force, r.ps_ei_min, r.ps_ei_max, r.ps_secant, r.clamp_curvature, r.bending, r.axial, r.total]
             if not all(math.isfinite(v) for v in values):
                 raise AnalysisError(
