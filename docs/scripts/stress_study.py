@@ -22,7 +22,9 @@ YB = np.array([0.2e-3, 0.5e-3, 1.0e-3])
 
 
 def main() -> None:
-    print("| conductor | RTS | Y_b [mm] | PS EI_min | PS EI_max | PS secant | bending | axial | total | total / PS EI_min |")
+    print(
+        "| conductor | RTS | Y_b [mm] | PS EI_min | PS EI_max | PS secant | bending | axial | total | total / PS EI_min |"
+    )
     print("|---|---|---|---|---|---|---|---|---|---|")
     for spec in CONDUCTORS:
         desc = load_conductor(spec)
