@@ -26,3 +26,22 @@ def shipped_cable(name: str) -> Cable:
 PAPER_OPTIONS = ModelOptions(tc_reading="paper", slip_criterion="local")
 #: StS with the local criterion (the paper's StS).
 LOCAL_OPTIONS = ModelOptions(slip_criterion="local")
+
+
+def wire_loop_work(law: object, amplitude: float, points: int) -> object:
+    """Per-wire work sum_steps lever (Delta T dkappa) over the last of two cycles at +-amplitude,
+    trapezoidal (the wire's share of the section loop area) [J/m]; ``law`` a HysteresisLaw."""
+    import numpy as np
+
+    from cablebend.hysteresis import cycle_path
+
+    path = cycle_path(np.array([amplitude]), np.zeros(1), 2, points)
+    state = law.initial_state(1)  # type: ignore[attr-defined]
+    deltas = []
+    for kappa in path.kappa[:, 0]:
+        state = law.update(state, np.array([kappa])).state  # type: ignore[attr-defined]
+        deltas.append(state.delta[0].copy())
+    delta = np.array(deltas)
+    a, b = path.closed[-1]
+    dk = np.diff(path.kappa[a : b + 1, 0])[:, None]
+    return np.sum(0.5 * (delta[a + 1 : b + 1] + delta[a:b]) * dk, axis=0) * law.lever  # type: ignore[attr-defined]

@@ -17,7 +17,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy import optimize
-from support import PAPER_OPTIONS, SHIPPED, shipped_cable
+from support import PAPER_OPTIONS, SHIPPED, shipped_cable, wire_loop_work
 
 from cablebend import series
 from cablebend.beam import Beam, make_mesh
@@ -323,17 +323,7 @@ def test_paper_reading_inadmissible_wires_are_exactly_those_with_negative_work()
     the flagged wires (|tan phi| < F) and only those do negative work over a loop."""
     cable = shipped_cable("cardinal")
     section = SectionLaw(cable, 0.26 * cable.rated_tensile_strength, 0.5, "tc", PAPER_OPTIONS)
-    law = HysteresisLaw(section)
-    path = cycle_path(np.array([0.1]), np.zeros(1), 2, 800)
-    state = law.initial_state(1)
-    deltas = []
-    for kappa in path.kappa[:, 0]:
-        state = law.update(state, np.array([kappa])).state
-        deltas.append(state.delta[0].copy())
-    delta = np.array(deltas)
-    a, b = path.closed[-1]
-    dk = np.diff(path.kappa[a : b + 1, 0])[:, None]
-    work = np.sum(0.5 * (delta[a + 1 : b + 1] + delta[a:b]) * dk, axis=0) * law.lever
+    work = wire_loop_work(HysteresisLaw(section), 0.1, 800)
     flagged = section.inadmissible_wires()
     assert int(flagged.sum()) == 16
     assert np.all(work[flagged] < 0.0)

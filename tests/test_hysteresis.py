@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from support import LOCAL_OPTIONS, PAPER_OPTIONS, shipped_cable
+from support import LOCAL_OPTIONS, PAPER_OPTIONS, shipped_cable, wire_loop_work
 
 from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, masing_departure, run_history
 from cablebend.section import ModelOptions, SectionLaw
@@ -255,18 +255,7 @@ def test_tc_paper_reading_negative_dissipation_comes_from_inverted_wires() -> No
     K = 0.02 1/m dissipates a negative energy; all of it from the wires whose relief exceeds
     their stick increment, every other wire dissipating >= 0."""
     law = hysteresis("petunia", 0.05, 1.0)
-    path = cycle_path(np.array([0.02]), np.zeros(1), 2, POINTS_PER_CYCLE)
-    state = law.initial_state(1)
-    deltas = []
-    for kappa in path.kappa[:, 0]:
-        state = law.update(state, np.array([kappa])).state
-        deltas.append(state.delta[0].copy())
-    delta = np.array(deltas)
-    a, b = path.closed[-1]
-    work = (
-        np.sum(0.5 * (delta[a + 1 : b + 1] + delta[a:b]) * np.diff(path.kappa[a : b + 1, 0])[:, None], axis=0)
-        * law.lever
-    )
+    work = wire_loop_work(law, 0.02, POINTS_PER_CYCLE)
     up, down = law.law.frozen_levels()
     inverted = np.sign(law.stick) * (up - down) < 0.0
     assert work.sum() < 0.0
