@@ -72,11 +72,11 @@ KAPPA_MAX = 0.3
 POINTS = 121
 #: Resource limits, checked before any allocation (docs/cli.md): ``ei`` streams its table, so
 #: its bound is time (3e6 points: 31 s, 139 MB); a loop holds its whole history (8 floats per
-#: section-step: 2e6 steps ~ 200 MB with the CSV).
+#: section-step, and the table as Python floats: 2e6 steps peaked at 2.2 GB, 1e6 at about half).
 MAX_POINTS = 10_000_000
 MAX_CYCLES = 10_000
 MAX_POINTS_PER_CYCLE = 100_000
-MAX_HISTORY = 2_000_000
+MAX_HISTORY = 1_000_000
 MAX_AMPLITUDES = 10_000
 #: Largest curvature amplitude [1/m]: a bend radius of 1 mm, far beyond any conductor.
 MAX_AMPLITUDE = 1000.0
