@@ -72,7 +72,7 @@ KAPPA_MAX = 0.3
 POINTS = 121
 #: Resource limits, checked before any allocation (docs/cli.md): ``ei`` streams its table, so
 #: its bound is time (3e6 points: 31 s, 139 MB); a loop holds its whole history (8 floats per
-#: section-step, and the table as Python floats: 2e6 steps peaked at 2.2 GB, 1e6 at about half).
+#: section-step, and the table as Python floats: 2e6 steps peaked at 2.2 GB, 1e6 at 1.12 GB).
 MAX_POINTS = 10_000_000
 MAX_CYCLES = 10_000
 MAX_POINTS_PER_CYCLE = 100_000
