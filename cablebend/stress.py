@@ -162,6 +162,7 @@ def clamp_stresses(law: object, section: object, tension: float, yb: float, x: f
     result, path = run
     a, b = path.closed[-1]
     rows = slice(a - 1, b)
+    check_cycle(result, path, yb)
     kappa = result.clamp_curvature[rows]
     kappa_amp = 0.5 * (float(np.max(kappa)) - float(np.min(kappa)))
     bending = outer_modulus * outer_diameter * kappa_amp / 2.0
@@ -184,6 +185,35 @@ def clamp_stresses(law: object, section: object, tension: float, yb: float, x: f
         axial=axial,
         total=bending + axial,
     )
+
+
+#: Checks of the stabilised cycle (as for ``deflect``): the last cycle ends where it started,
+#: is odd-symmetric and its load-deflection area is >= 0. Shakedown of the hysteretic laws
+#: completes within the first cycle (docs/hysteresis.md §5), so the last cycle closes to the
+#: Newton tolerance; 1e-6 of the peak leaves room for it.
+CYCLE_RTOL = 1e-6
+#: Odd symmetry of the last cycle's peaks: the first loading from the virgin state leaves
+#: residual wire tensions that shift the peaks slightly (measured 6e-6 of the peak, Cardinal,
+#: StS and TC, Y_b = 0.1 mm); 1e-4 flags a cycle that is not symmetric, not that bias.
+SYMMETRY_RTOL = 1e-4
+
+
+def check_cycle(result: object, path: object, yb: float) -> None:
+    """Raise AnalysisError unless the last cycle is stabilised, odd-symmetric and dissipative."""
+    from cablebend.beam import loop_area
+
+    w = result.deflection  # type: ignore[attr-defined]
+    last = path.closed[-1]  # type: ignore[attr-defined]
+    peak = float(np.max(np.abs(w)))
+    # +F at the start and at the end of the last cycle (indices into [0] + path), and its -F.
+    top_1, top_2 = float(w[last[0] - 1]), float(w[last[1] - 1])
+    bottom_2 = float(np.min(w[last[0] - 1 : last[1]]))
+    area = loop_area(result.force, w, last)  # type: ignore[attr-defined]
+    if abs(top_2 - top_1) > CYCLE_RTOL * peak or abs(top_2 + bottom_2) > SYMMETRY_RTOL * peak or area < 0.0:
+        raise AnalysisError(
+            f"Y_b = {yb:g} m: the load cycle is not stabilised, symmetric and dissipative (peaks {top_1:.6g} / "
+            f"{top_2:.6g} / {bottom_2:.6g} m, area {area:.3g} J); use more --steps"
+        )
 
 
 def amplitude_at_limit(yb: FloatArray, stress: FloatArray, limit: float) -> float:

@@ -128,3 +128,21 @@ def test_stress_plot_is_written_with_the_table(tmp_path: object) -> None:
     assert result.exit_code == 0, result.stderr
     assert (target / "s.png").read_bytes()[:4] == b"\x89PNG"
     assert (target / "s.csv").read_text(encoding="utf-8").startswith("model,")
+
+
+def test_an_unstabilised_or_energy_creating_cycle_is_an_analysis_failure() -> None:
+    """check_cycle: the last cycle must close, be odd-symmetric and have an area >= 0."""
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from cablebend.beam import load_path
+    from cablebend.errors import AnalysisError
+    from cablebend.stress import check_cycle
+
+    path = load_path(1.0, 2, 2)
+    good = SimpleNamespace(force=path.force, deflection=path.force * 1e-3)
+    check_cycle(good, path, 1e-3)  # linear: closes, symmetric, zero area
+    drift = SimpleNamespace(force=path.force, deflection=path.force * 1e-3 + np.linspace(0, 1e-6, path.force.size))
+    with pytest.raises(AnalysisError, match="not stabilised"):
+        check_cycle(drift, path, 1e-3)
