@@ -39,7 +39,12 @@ NOMENCLATURE: tuple[tuple[str, str, str, str], ...] = (
     ("S, G", "stick, gradient", "E A R sin(phi) cos^2(beta); E A R cos^2(beta) |cos(phi)|", "N m"),
     ("y, h", "y, h", "contact load ratio Q/(mu P); normalised Mindlin displacement", "-"),
     ("t+, t-", "up, down", "StS slip levels of Delta T in the two senses", "N"),
-    ("t, f, u", "t, f, -", "series element: imposed stick increment S kappa, wire tension increment, relief t - f", "N"),
+    (
+        "t, f, u",
+        "t, f, -",
+        "series element: imposed stick increment S kappa, wire tension increment, relief t - f",
+        "N",
+    ),
     ("Lambda_up, Lambda_down", "c_up, c_down", "series-element capacities (gross-slip Delta T) in the two senses", "N"),
     ("c, lambda", "series_c, compliance_scale", "relief at gross slip per unit capacity; compliance scale", "-, -"),
     ("k Delta phi", "smear / 1.5", "compatible-reading relief factor c_lin E A sin(beta) Delta phi / R", "-"),
