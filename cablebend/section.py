@@ -7,43 +7,46 @@ Two laws share one wire bookkeeping (TC paper = Paradis & Légeron; notes/physic
 * **StS** (Papailiou 1997; TC paper Eqs. (11)–(13)): a wire is stuck, with tension
   increment Delta T = E A R sin(phi) cos^2(beta) kappa (Eq. (13)), until its gross-slip
   onset curvature kappa_s; afterwards its increment stays at the value it had at onset.
-  Two slip criteria give kappa_s:
+  Two slip criteria give kappa_s, for either model (docs/model.md §5):
 
-  - ``local`` (Hong et al. 2005; TC paper Eq. (12), default): the tension gradient
+  - ``cumulative`` (Papailiou's capstan criterion, notes §5; default): kappa_s(phi) =
+    T~ g(psi) / (E A R cos^2(beta) sin(psi)), psi the angle from the neutral axis,
+    g = exp(lambda psi) - 1 on the tension side and 1 - exp(-lambda psi) on the compression
+    side, lambda = mu sin(beta), T~ = T_0 + m C / sin(beta), m the interface factor
+    (``interface_factors``: Cloutier 2013, eqs. 3.46 / 3.47 / 3.19).
+  - ``local`` (Hong et al. 2005; TC paper Eq. (12)): the tension gradient
     E A R cos^2(beta) |cos(phi)| kappa reaches mu times the local pressure per radian, the
     pressure being that of Eqs. (3)/(13) with the current (stick or frozen) tensions of the
     wire and of the outer layers at the same angle. The pressure is piecewise linear in
     kappa (it bends where an outer layer slips at that angle), so kappa_s is solved exactly,
     segment by segment.
-  - ``cumulative`` (Papailiou's capstan criterion, notes §5): kappa_s(phi) =
-    T~ g(psi) / (E A R cos^2(beta) sin(psi)), psi the angle from the neutral axis,
-    g = exp(lambda psi) - 1 on the tension side and 1 - exp(-lambda psi) on the compression
-    side, lambda = mu sin(beta), T~ = T_0 + C / sin(beta).
 
   Either way a wire whose own tension would drop to zero slips there (a wire carries no
   compression; notes §3, §11).
 
 * **TC** (TC paper Eqs. (14)–(18)): wires of layers >= 2 are in Mindlin micro-slip at
-  their point contacts with the layer below. The gross-slip onset is the same condition
-  (Q >= mu P is Eq. (12)), so kappa_s is shared with the local StS criterion; below it the
-  tension increment is relieved by the contact displacement delta u of Eq. (15).
-  Readings (docs/model.md):
+  their point contacts with the layer below. Readings (docs/model.md §6):
 
-  - ``paper`` (default): |Delta T| = |Delta T_stick| - E A sin(beta) delta u / (R Delta phi),
-    the sign of sin(phi) kept, not clipped at zero (notes §6);
-  - ``compatible``: the strain-compatible smeared solution
-    Delta T = Delta T_stick / (1 + c_sec E A sin(beta) Delta phi / R), c_sec = delta u / Q
-    the secant Mindlin compliance at the stick load ratio.
+  - ``compatible`` (default, admissible): the strain-compatible reading of Eq. (17)
+    (eps = eps_stick + d(delta u)/ds): an elastic wire in series with its contacts' Mindlin
+    element (``cablebend.series``), capacity |S| kappa_s from the slip criterion, relief at
+    gross slip c = lambda * 1.5 k Delta phi per unit capacity; linear range
+    Delta T = Delta T_stick / (1 + lambda k Delta phi); gross slip at kappa_s (1 + c).
+  - ``paper``: |Delta T| = |Delta T_stick| - E A sin(beta) delta u / (R Delta phi), the sign of
+    sin(phi) kept, not clipped at zero (notes §6); it reproduces the paper's table but is not
+    admissible (``inadmissible_wires``, docs/model.md §11). At gross slip a wire keeps its last
+    T_elast (notes §6: freezing at T_stick would make M jump); with the cumulative criterion
+    it slips at whichever of x = 1 and the capstan onset comes first.
 
-  At gross slip a wire keeps its last T_elast (notes §6: freezing at T_stick would make
-  M jump). Layer 1 on the straight core is a line contact and follows StS with the local
-  criterion (TC paper, before Eq. (4)).
+  Layer 1 on the straight core is a line contact and follows StS with the chosen criterion
+  (TC paper, before Eq. (4)).
 
 Moment (notes §7): M = EI_min kappa + sum_wires Delta T R sin(phi) cos(beta), with the
 increment Delta T = T - T_0, not the literal T of Eq. (19). Tangent dM/dkappa and secant
 M/kappa are both returned; at kappa = 0 the secant is the linearised value (the tangent).
-In the TC paper reading the tangent can fall below EI_min, even below zero, just before a
-wire slips, where d(1 - Q/(mu P))^(2/3)/dkappa is unbounded: it is reported as it is.
+The admissible laws keep the tangent in [EI_min, EI_max]. In the TC paper reading it can fall
+below EI_min, even below zero, just before a wire slips, where d(1 - Q/(mu P))^(2/3)/dkappa is
+unbounded: it is reported as it is.
 
 Only kappa >= 0 is evaluated directly; M(-kappa) = -M(kappa), exact for a wire set
 symmetric about the neutral axis (the default phase pi/n_i).
@@ -86,9 +89,6 @@ INTERFACES: tuple[Interface, ...] = ("inner", "both", "projected")
 #: contacts would be softer than any Mindlin estimate by two orders of magnitude.
 COMPLIANCE_SCALE_RANGE = (0.0, 100.0)
 
-#: Below this load ratio x = Q/(mu P) the compatible reading uses the series of
-#: h(x) = (1 - (1 - x)^(2/3)) / x; the truncation error is below 1e-12.
-_SERIES_X = 1e-4
 #: Curvature below which the secant M/kappa is replaced by its limit, the tangent [1/m].
 SECANT_KAPPA_MIN = 1e-200
 #: Friction coefficients below this are frictionless (mu = 0): onsets scale with mu, and a
@@ -546,7 +546,7 @@ class SectionLaw:
     def _compliant_increments(
         self, wr: WireSet, comp: np.ndarray, k_eff: FloatArray, stuck: np.ndarray
     ) -> tuple[FloatArray, FloatArray]:
-        """TC tension increments of the compliant wires (Eqs. (14)–(18)) [N], [N m]."""
+        """TC paper-reading tension increments of the compliant wires (Eqs. (14)–(18)) [N], [N m]."""
         mu = self.mu
         ke = k_eff[comp]
         stick = wr.stick[comp, None]
@@ -565,26 +565,12 @@ class SectionLaw:
         # 1 - (1 - Q/(mu P))^(2/3), without cancellation for small x (relative 1e-16 at any x).
         with np.errstate(divide="ignore"):
             used = -np.expm1((2.0 / 3.0) * np.log1p(-np.minimum(x, 1.0)))
-        if self.options.tc_reading == "paper":
-            sign = np.sign(stick)
-            relief = wr.relief[comp, None]
-            delta = sign * (np.abs(stick) * ke - relief * mu_p * used)
-            d_relief = relief * (mu * dp * used + (2.0 / 3.0) * rest ** (-1.0 / 3.0) * grad * (1.0 - kp_over_p))
-            slope = np.where(stuck, sign * (np.abs(stick) - d_relief), 0.0)
-            return delta, slope
-        smear = wr.smear[comp, None]
-        small = x < _SERIES_X
-        with np.errstate(divide="ignore", invalid="ignore"):
-            h = np.where(small, 2.0 / 3.0 + x / 9.0 + 4.0 * x * x / 81.0, used / x)
-            dh = np.where(
-                small,
-                1.0 / 9.0 + 8.0 * x / 81.0,
-                ((2.0 / 3.0) * x * rest ** (-1.0 / 3.0) - used) / (x * x),
-            )
-            dx = np.where(mu_p > 0.0, grad / mu_p * (1.0 - kp_over_p), 0.0)
-        denom = 1.0 + smear * h
-        delta = stick * ke / denom
-        slope = np.where(stuck, stick / denom - stick * ke * smear * dh * dx / denom**2, 0.0)
+        # The paper reading (the compatible one is ``_series_increments``).
+        sign = np.sign(stick)
+        relief = wr.relief[comp, None]
+        delta = sign * (np.abs(stick) * ke - relief * mu_p * used)
+        d_relief = relief * (mu * dp * used + (2.0 / 3.0) * rest ** (-1.0 / 3.0) * grad * (1.0 - kp_over_p))
+        slope = np.where(stuck, sign * (np.abs(stick) - d_relief), 0.0)
         return delta, slope
 
     def evaluate(self, kappa: FloatArray) -> SectionResult:
