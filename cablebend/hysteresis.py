@@ -16,7 +16,11 @@ Readings and their justification: docs/hysteresis.md; notes/physics.md §8.
   the first-loading branch is the ``ei`` law exactly in both senses. At every reversal the
   wire re-sticks; a clipped trial is the exact return map, so slip onsets inside a step are
   located exactly and the state does not depend on the step size.
-* **TC wire** (layers >= 2, paper reading): Delta T = c + S kappa - sgn(S) F mu p(kappa) h with
+* **Compatible TC wire** (layers >= 2, the default): the series wire–contact element of
+  ``cablebend.series`` (Mindlin virgin curves with per-sense capacities, Mindlin–Deresiewicz
+  branches, Masing memory, gross slip), driven by t = S kappa; admissible on any path
+  (docs/hysteresis.md §2, docs/model.md §6).
+* **TC wire, paper reading** (layers >= 2, ``--tc-reading paper``): Delta T = c + S kappa - sgn(S) F mu p(kappa) h with
   F = E A sin(beta) D / R (Eqs. (15)–(18)), p the pressure per radian of Eqs. (6)/(13) and h
   the normalised Mindlin–Deresiewicz contact displacement, a function of the load ratio
   y = b + G (kappa - kappa_ref) / (mu p(kappa)) (Eq. (14) over mu P; b = kappa_ref = 0 until
