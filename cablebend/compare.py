@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from cablebend.errors import InputError
-from cablebend.tables import KEY_COLUMNS
+from cablebend.tables import KEY_COLUMNS, PROVENANCE_COLUMNS
 
 
 @dataclass(frozen=True)
@@ -87,7 +87,9 @@ def compare_tables(
             + ("" if only_new or only_ref else " (same names, different order)")
         )
     keys = [c for c in KEY_COLUMNS if c in new_cols]
-    chosen = columns if columns else [c for c in new_cols if c not in keys]
+    # Rows match on every key column (conductor, case and options); provenance (the version)
+    # is neither a key nor a value: a table from another build compares on its numbers.
+    chosen = columns if columns else [c for c in new_cols if c not in keys and c not in PROVENANCE_COLUMNS]
     missing = [c for c in chosen if c not in new_cols]
     if missing:
         raise InputError(f"--columns: {missing} not in the tables (columns: {', '.join(new_cols)})")

@@ -19,7 +19,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from cablebend.errors import InputError
-from cablebend.tables import KEY_COLUMNS, Table
+from cablebend.tables import KEY_COLUMNS, PROVENANCE_COLUMNS, Table
 
 FORMATS = (".png", ".svg")
 
@@ -33,18 +33,25 @@ def check_target(path: Path) -> None:
 def cases(table: Table, conductor: str = "") -> Iterator[tuple[str, dict[str, np.ndarray]]]:
     """Rows of each (model, tension, mu) case, in table order, with a legend label naming the
     conductor, model, tension and mu."""
-    keys = [tuple(table.data[k][i] for k in KEY_COLUMNS) for i in range(table.rows)]
+
+    def same(value: object) -> object:  # NaN (an empty option cell) must group with itself
+        return None if isinstance(value, float) and value != value else value
+
+    keys = [tuple(same(table.data[k][i]) for k in KEY_COLUMNS) for i in range(table.rows)]
     seen: list[tuple[Any, ...]] = []
     for key in keys:
         if key not in seen:
             seen.append(key)
     for key in seen:
         rows = [i for i, k in enumerate(keys) if k == key]
-        model, tension, fraction, mu = (str(v) for v in key)
+        named = dict(zip(KEY_COLUMNS, key, strict=True))
+        model, tension, fraction, mu = (str(named[k]) for k in ("model", "tension_n", "tension_rts", "mu"))
         prefix = f"{plain(conductor)} " if conductor else ""
         label = f"{prefix}{model}, H = {float(tension) / 1e3:.3g} kN ({float(fraction):.0%} RTS), mu = {float(mu):g}"
         columns = {
-            name: np.array([table.data[name][i] for i in rows]) for name in table.columns if name not in KEY_COLUMNS
+            name: np.array([table.data[name][i] for i in rows])
+            for name in table.columns
+            if name not in KEY_COLUMNS and name not in PROVENANCE_COLUMNS
         }
         yield label, columns
 

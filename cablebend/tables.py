@@ -23,10 +23,27 @@ if TYPE_CHECKING:
     from cablebend.beam import SectionModel
     from cablebend.hysteresis import HysteresisLaw
 
-KEY_COLUMNS = ("model", "tension_n", "tension_rts", "mu")
+#: Options of the section law that change a number (``ModelOptions``), written in every table.
+OPTION_COLUMNS = (
+    "slip_criterion",
+    "tc_reading",
+    "interface",
+    "compliance_scale",
+    "pressure_form",
+    "ellipticity",
+    "mindlin",
+    "bearing_yield",
+    "phase_deg",
+)
+#: The columns that identify a case: what was computed (conductor, model, tension, friction)
+#: and how (every option). ``compare`` matches rows on them; plots group by them.
+KEY_COLUMNS = ("conductor", "model", "tension_n", "tension_rts", "mu", *OPTION_COLUMNS)
+#: Provenance that is not a key: ``compare`` neither matches on it nor compares it.
+PROVENANCE_COLUMNS = ("cablebend_version",)
 
 EI_COLUMNS = (
     *KEY_COLUMNS,
+    *PROVENANCE_COLUMNS,
     "curvature_1_per_m",
     "moment_n_m",
     "ei_tangent_n_m2",
@@ -41,6 +58,7 @@ EI_COLUMNS = (
 
 SHOW_COLUMNS = (
     *KEY_COLUMNS,
+    *PROVENANCE_COLUMNS,
     "layer",
     "wire_count",
     "wire_diameter_mm",
@@ -153,8 +171,27 @@ def admissibility_warnings(cable: Cable, cases: Sequence[Case], options: ModelOp
     return messages
 
 
-def _keys(case: Case) -> dict[str, object]:
-    return {"model": case.model, "tension_n": case.tension, "tension_rts": case.tension_rts, "mu": case.mu}
+def _keys(case: Case, cable: Cable, options: ModelOptions) -> dict[str, object]:
+    """The key and provenance columns of a case (KEY_COLUMNS, PROVENANCE_COLUMNS)."""
+    from cablebend import __version__
+
+    return {
+        "conductor": cable.name,
+        "model": case.model,
+        "tension_n": case.tension,
+        "tension_rts": case.tension_rts,
+        "mu": case.mu,
+        "slip_criterion": options.slip_criterion,
+        "tc_reading": options.tc_reading,
+        "interface": options.interface,
+        "compliance_scale": float(options.compliance_scale),
+        "pressure_form": options.pressure_form,
+        "ellipticity": options.ellipticity,
+        "mindlin": options.mindlin,
+        "bearing_yield": options.bearing_yield,
+        "phase_deg": math.nan if options.phase is None else math.degrees(options.phase),  # empty: 180/n
+        "cablebend_version": __version__,
+    }
 
 
 #: Curvatures per block of ``ei_blocks``: bounds the memory of a table of any length (a block
@@ -194,7 +231,7 @@ def ei_blocks(
                     )
             table = Table(EI_COLUMNS, warnings=warnings if start == 0 else [])
             table.extend(
-                **_keys(case),
+                **_keys(case, cable, options),
                 curvature_1_per_m=res.curvature,
                 moment_n_m=res.moment,
                 ei_tangent_n_m2=res.ei_tangent,
@@ -233,7 +270,7 @@ def show_table(cable: Cable, cases: Sequence[Case], options: ModelOptions) -> Ta
         for contact in law.contacts:
             lay = cable.layers[contact.layer]
             table.extend(
-                **_keys(case),
+                **_keys(case, cable, options),
                 layer=contact.layer,
                 wire_count=lay.wire_count,
                 wire_diameter_mm=lay.wire_diameter * 1e3,
@@ -264,9 +301,18 @@ def show_table(cable: Cable, cases: Sequence[Case], options: ModelOptions) -> Ta
     return table
 
 
-LOOP_COLUMNS = (*KEY_COLUMNS, "cycle", "step", "curvature_1_per_m", "moment_n_m", "ei_tangent_n_m2")
+LOOP_COLUMNS = (
+    *KEY_COLUMNS,
+    *PROVENANCE_COLUMNS,
+    "cycle",
+    "step",
+    "curvature_1_per_m",
+    "moment_n_m",
+    "ei_tangent_n_m2",
+)
 ENERGY_COLUMNS = (
     *KEY_COLUMNS,
+    *PROVENANCE_COLUMNS,
     "cycle",
     "amplitude_1_per_m",
     "mean_curvature_1_per_m",
@@ -275,6 +321,7 @@ ENERGY_COLUMNS = (
 )
 DAMPING_COLUMNS = (
     *KEY_COLUMNS,
+    *PROVENANCE_COLUMNS,
     "amplitude_1_per_m",
     "cycles",
     "energy_j_per_m",
@@ -379,7 +426,7 @@ def loop_tables(
                 "closed-form EI_max law"
             )
         table.extend(
-            **_keys(case),
+            **_keys(case, cable, options),
             cycle=cycle,
             step=steps,
             curvature_1_per_m=kappa[:, 0],
@@ -391,7 +438,7 @@ def loop_tables(
             _check_energy(np.array([e]), np.array([amplitude]), case, options)
             peak = float(np.max(result.moment[rows[0] : rows[1] + 1, 0]))
             energy.extend(
-                **_keys(case),
+                **_keys(case, cable, options),
                 cycle=number,
                 amplitude_1_per_m=amplitude,
                 mean_curvature_1_per_m=mean,
@@ -435,7 +482,7 @@ def damping_table(
         with np.errstate(divide="ignore", invalid="ignore"):
             change = np.where(before > 0.0, np.abs(last / before - 1.0), 0.0)
         table.extend(
-            **_keys(case),
+            **_keys(case, cable, options),
             amplitude_1_per_m=amplitudes,
             cycles=cycles,
             energy_j_per_m=last,
@@ -474,6 +521,7 @@ def parse_amplitudes(text: str) -> np.ndarray:
 
 DEFLECT_COLUMNS = (
     *KEY_COLUMNS,
+    *PROVENANCE_COLUMNS,
     "length_m",
     "cycle",
     "step",
@@ -482,7 +530,16 @@ DEFLECT_COLUMNS = (
     "clamp_moment_n_m",
     "clamp_curvature_1_per_m",
 )
-SHAPE_COLUMNS = (*KEY_COLUMNS, "step", "force_n", "x_m", "deflection_m", "curvature_1_per_m", "moment_n_m")
+SHAPE_COLUMNS = (
+    *KEY_COLUMNS,
+    *PROVENANCE_COLUMNS,
+    "step",
+    "force_n",
+    "x_m",
+    "deflection_m",
+    "curvature_1_per_m",
+    "moment_n_m",
+)
 DEFLECT_MODELS = ("tc", "sts", "ei-max", "ei-min")
 #: Defaults of ``deflect``: the cheapest on the bench's front within 0.5 % of converged
 #: (docs/bench.md: 20 elements, 10 steps: peak deflection 1e-5, loop area 2.7e-3, clamp
@@ -561,7 +618,7 @@ def deflect_tables(
                 )
         if result is None:
             result = Beam(section, case.tension, mesh).run(path.force, step)
-        keys = _keys(case) | {"model": model}
+        keys = _keys(case, cable, options) | {"model": model}
         table.extend(
             **keys,
             length_m=length,
@@ -614,6 +671,7 @@ def deflect_tables(
 
 STRESS_COLUMNS = (
     *KEY_COLUMNS,
+    *PROVENANCE_COLUMNS,
     "yb_m",
     "x_m",
     "force_n",
@@ -714,7 +772,7 @@ def stress_table(
                     "use more --steps or a smaller Y_b"
                 )
             table.extend(
-                **_keys(case),
+                **_keys(case, cable, options),
                 yb_m=float(amplitude),
                 x_m=x,
                 force_n=r.force,

@@ -174,8 +174,31 @@ def test_show_table_columns_and_layers() -> None:
 
 
 def test_every_csv_starts_with_key_columns() -> None:
-    assert tuple(EI_COLUMNS[:4]) == KEY_COLUMNS
-    assert tuple(SHOW_COLUMNS[:4]) == KEY_COLUMNS
+    from cablebend.tables import (
+        DAMPING_COLUMNS,
+        DEFLECT_COLUMNS,
+        ENERGY_COLUMNS,
+        LOOP_COLUMNS,
+        PROVENANCE_COLUMNS,
+        SHAPE_COLUMNS,
+        STRESS_COLUMNS,
+    )  # fmt: skip
+
+    head = (*KEY_COLUMNS, *PROVENANCE_COLUMNS)
+    for columns in (EI_COLUMNS, SHOW_COLUMNS, LOOP_COLUMNS, ENERGY_COLUMNS, DAMPING_COLUMNS, DEFLECT_COLUMNS,
+                    SHAPE_COLUMNS, STRESS_COLUMNS):  # fmt: skip
+        assert tuple(columns[: len(head)]) == head
+
+
+def test_runs_that_differ_in_an_option_are_different_cases_for_compare(tmp_path: Path) -> None:
+    """Issue 12: two runs that differ only in --slip-criterion are different keys, not equal values."""
+    a, b = tmp_path / "a.csv", tmp_path / "b.csv"
+    assert run("ei", "cardinal", "--points", "5", "-q", "-o", str(a))[0] == 0
+    assert run("ei", "cardinal", "--points", "5", "-q", "-o", str(b), "--slip-criterion", "local")[0] == 0
+    code, _, err = run("compare", str(a), str(b))
+    assert code == 2 and "different cases" in err and "slip_criterion" in err
+    first = a.read_text(encoding="utf-8").splitlines()[1].split(",")
+    assert first[0] == "cardinal" and first[5:10] == ["cumulative", "compatible", "inner", "1.0", "balance"]
 
 
 def test_output_file_written(tmp_path: Path) -> None:
@@ -247,7 +270,7 @@ def test_shipped_conductor_resolves_from_any_directory(tmp_path: Path) -> None:
         capture_output=True, text=True, check=False, cwd=tmp_path, env=env,
     )  # fmt: skip
     assert done.returncode == 0, done.stderr
-    assert done.stdout.startswith("model,tension_n,tension_rts,mu,")
+    assert done.stdout.startswith("conductor,model,tension_n,tension_rts,mu,slip_criterion,")
 
 
 def test_usage_error_exit_2() -> None:
@@ -496,7 +519,7 @@ def test_output_through_symlink_and_into_a_fifo(tmp_path: Path) -> None:
     code, _, _ = run("ei", "cardinal", "--points", "2", "-o", str(link), "-q")
     assert code == 0
     assert link.is_symlink()
-    assert real.read_text(encoding="utf-8").startswith("model,")
+    assert real.read_text(encoding="utf-8").startswith("conductor,model,")
     fifo = tmp_path / "pipe"
     os.mkfifo(fifo)
     received: list[str] = []
@@ -505,7 +528,7 @@ def test_output_through_symlink_and_into_a_fifo(tmp_path: Path) -> None:
     code, _, _ = run("ei", "cardinal", "--points", "2", "-o", str(fifo), "-q")
     reader.join(timeout=10)
     assert code == 0
-    assert received and received[0].startswith("model,")
+    assert received and received[0].startswith("conductor,model,")
     assert not fifo.is_file()
 
 

@@ -127,7 +127,7 @@ def test_stress_plot_is_written_with_the_table(tmp_path: object) -> None:
                                  "--plot", str(target / "s.png")])  # fmt: skip
     assert result.exit_code == 0, result.stderr
     assert (target / "s.png").read_bytes()[:4] == b"\x89PNG"
-    assert (target / "s.csv").read_text(encoding="utf-8").startswith("model,")
+    assert (target / "s.csv").read_text(encoding="utf-8").startswith("conductor,model,")
 
 
 def test_an_unstabilised_or_energy_creating_cycle_is_an_analysis_failure() -> None:

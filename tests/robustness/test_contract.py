@@ -115,7 +115,7 @@ def test_replaced_file_keeps_its_mode_and_new_files_follow_the_umask(folder: Pat
         os.chdir(cwd)
     assert stat.S_IMODE(target.stat().st_mode) == 0o640
     assert stat.S_IMODE((folder / "new.csv").stat().st_mode) == 0o640
-    assert target.read_text(encoding="utf-8").startswith("model,")
+    assert target.read_text(encoding="utf-8").startswith("conductor,model,")
 
 
 def test_dev_stdout_appends_to_a_redirected_log(tmp_path: Path) -> None:
@@ -125,7 +125,7 @@ def test_dev_stdout_appends_to_a_redirected_log(tmp_path: Path) -> None:
     command = f"{sys.executable} -m cablebend ei cardinal --points 3 -q -o /dev/stdout >> {log}"
     subprocess.run(command, shell=True, check=True)
     text = log.read_text(encoding="utf-8")
-    assert text.startswith("first line\nmodel,") and text.count("\n") == 5
+    assert text.startswith("first line\nconductor,model,") and text.count("\n") == 5
 
 
 def test_dev_stdout_into_a_pipe(tmp_path: Path) -> None:
@@ -133,7 +133,7 @@ def test_dev_stdout_into_a_pipe(tmp_path: Path) -> None:
         [sys.executable, "-m", "cablebend", "ei", "cardinal", "--points", "3", "-q", "-o", "/dev/stdout"],
         capture_output=True, text=True, check=True, cwd=tmp_path,
     )  # fmt: skip
-    assert out.stdout.startswith("model,") and out.stderr == ""
+    assert out.stdout.startswith("conductor,model,") and out.stderr == ""
     assert list(tmp_path.iterdir()) == []
 
 
@@ -144,7 +144,7 @@ def test_dash_is_stdout(folder: Path) -> None:
         result = runner.invoke(app, ["ei", "cardinal", "--points", "3", "-q", "-o", "-"])
     finally:
         os.chdir(cwd)
-    assert result.exit_code == 0 and result.stdout.startswith("model,")
+    assert result.exit_code == 0 and result.stdout.startswith("conductor,model,")
     assert not (folder / "-").exists()
 
 
