@@ -1,6 +1,7 @@
 """Regression comparison of two cablebend CSV tables (``cablebend compare``). No printing.
 
-Rows are matched on the key columns (``model, tension_n, tension_rts, mu``, those present)
+Rows are matched on the key columns (``tables.KEY_COLUMNS``: conductor, model, tension, mu
+and every model option, those present; ``cablebend_version`` is neither matched nor compared)
 and, within a key, by their order (the n-th row of a key in one file against the n-th in
 the other): every cablebend table lists the rows of a case in a fixed order. A value is
 within tolerance when |new - ref| <= atol + rtol |ref| (numpy.isclose); text cells must be

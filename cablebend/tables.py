@@ -1,7 +1,8 @@
 """Library functions behind the commands: each returns a :class:`Table` (no I/O).
 
-Column names carry their units (``curvature_1_per_m``, ``ei_tangent_n_m2``); the first
-four columns of every table are the key columns ``model, tension_n, tension_rts, mu``.
+Column names carry their units (``curvature_1_per_m``, ``ei_tangent_n_m2``); every table
+starts with the key columns (``KEY_COLUMNS``: conductor, model, tension, mu and every model
+option) and the provenance column ``cablebend_version``.
 Column sets are documented in docs/cli.md and changes are recorded in CHANGELOG.md.
 """
 
