@@ -467,14 +467,8 @@ class HysteresisLaw:
         f, rate, trial = series.step(contacts, t1, d, self.c_up, self.c_down, self.c_series)
         keep = ~moving[:, None]
         if keep.any():
-            trial = series.ContactState(
-                t=np.where(keep, contacts.t, trial.t), f=np.where(keep, contacts.f, trial.f),
-                last=np.where(keep, contacts.last, trial.last), slip=np.where(keep, contacts.slip, trial.slip),
-                slipped=np.where(keep, contacts.slipped, trial.slipped), stack_f=trial.stack_f,
-                stack_t=trial.stack_t, depth=np.where(keep, contacts.depth, trial.depth),
-                outer=np.where(keep, contacts.outer, trial.outer),
-            )  # fmt: skip
-            f = np.where(keep, contacts.f, f)
+            trial = series.keep_rows(keep, contacts, trial)
+            f = trial.f
         return f, rate * self.c_stick[None, :], replace(state, contacts=trial)
 
     def _update_contacts(

@@ -35,7 +35,7 @@ With c = 0 the element is the StS elastic-perfectly-plastic wire.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -137,19 +137,6 @@ def imposed_span(df: FloatArray, cap: FloatArray, c: FloatArray) -> FloatArray:
     return np.asarray(np.where(finite, curved, df * (1.0 + (2.0 / 3.0) * np.asarray(c))), dtype=np.float64)
 
 
-def virgin(t: FloatArray, up: FloatArray, down: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray, np.ndarray]:
-    """First loading from rest: f(t), df/dt and the gross-slip flag [N], [-], bool.
-
-    The virgin curve of the sense of t (capacity ``up`` for t > 0, ``down`` for t < 0).
-    """
-    t = np.asarray(t, dtype=np.float64)
-    sense = np.where(t < 0.0, -1.0, 1.0)
-    cap = np.where(t < 0.0, down, up)
-    span, slope = tension_span(np.abs(t), cap, c)
-    slipped = np.isfinite(cap) & (np.abs(t) >= imposed_span(cap, cap, c)) & (t != 0.0)
-    return sense * span, slope, slipped
-
-
 @dataclass(frozen=True)
 class ContactState:
     """Committed state of series elements, shape (n, C) (arrays are never modified in place).
@@ -175,6 +162,19 @@ class ContactState:
     stack_t: FloatArray
     depth: IntArray
     outer: FloatArray
+
+
+def keep_rows(keep: np.ndarray, committed: ContactState, trial: ContactState) -> ContactState:
+    """``trial`` with the committed values where ``keep`` (n, 1) is True: the sections that did
+    not move. The reversal stacks come from the trial: it only writes above the committed
+    depth (or at slot 0 of a contact in gross slip), so the kept entries are unchanged."""
+    values = {
+        f.name: getattr(trial, f.name)
+        if f.name in ("stack_f", "stack_t")
+        else np.where(keep, getattr(committed, f.name), getattr(trial, f.name))
+        for f in fields(ContactState)
+    }
+    return ContactState(**values)
 
 
 def rest_state(n: int, c: int, depth: int = 8) -> ContactState:
