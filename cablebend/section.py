@@ -218,6 +218,11 @@ def first_crossing(
     return result
 
 
+def can_be_inadmissible(model: ModelName, options: ModelOptions) -> bool:
+    """Only the TC paper reading can have wires that create energy (docs/model.md §11)."""
+    return model == "tc" and options.tc_reading == "paper"
+
+
 def interface_factors(cable: Cable, interface: Interface) -> FloatArray:
     """Friction multiplier of the outer-layer pressure term of each layer, over mu [-].
 
@@ -468,7 +473,7 @@ class SectionLaw:
         test of tests/test_admissible.py). The paper reading is flagged at the second, wider bound.
         """
         wr = self.wires
-        if not (self.model == "tc" and self.options.tc_reading == "paper"):
+        if not can_be_inadmissible(self.model, self.options):
             return np.zeros(wr.stick.size, dtype=bool)
         return np.asarray(wr.compliant & (np.abs(wr.stick) < wr.relief * wr.gradient), dtype=bool)
 

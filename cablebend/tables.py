@@ -163,9 +163,15 @@ def admissibility_warning(law: SectionLaw, case: Case) -> str | None:
 
 
 def admissibility_warnings(cable: Cable, cases: Sequence[Case], options: ModelOptions) -> list[str]:
-    """``admissibility_warning`` of every case: what each analysis command prints first."""
+    """``admissibility_warning`` of every case: what each analysis command prints first. A law
+    is built only where it can be inadmissible (the TC paper reading): the admissible defaults
+    cost nothing here."""
+    from cablebend.section import can_be_inadmissible
+
     messages = []
     for case in cases:
+        if not can_be_inadmissible(case.model, options):
+            continue
         message = admissibility_warning(_law(cable, case, options), case)
         if message is not None:
             messages.append(message)
