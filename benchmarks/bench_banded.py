@@ -4,8 +4,11 @@ Part 1: one Newton iteration's linear algebra (assembly, Cholesky as the definit
 solve) with the dense free-dof matrix (the previous method: ``np.linalg.cholesky`` then
 ``np.linalg.solve``) against the banded one (``Beam.band_stiffness``, LAPACK ``pbtrf/pbtrs``
 through scipy), at 80 ... 1000 elements, median of 7 interleaved runs each; both solutions
-are checked equal. Part 2: ``deflect`` StS (Cardinal 26 % RTS, L = 1 m, 10 steps, a load
-into slip) at 20 ... 1000 elements, and the fitted growth exponent.
+are checked equal. Part 1b: at beam size (10 ... 64 elements) the pure-Python band Cholesky
+of ``cablebend.banded`` against the same LAPACK call, and what it saves: the import of
+scipy.linalg, timed in subprocesses against ``python -c "import numpy"``. Part 2: ``deflect``
+StS (Cardinal 26 % RTS, L = 1 m, 10 steps, a load into slip) at 20 ... 1000 elements, and the
+fitted growth exponent.
 
 Run: OPENBLAS_NUM_THREADS=1 python benchmarks/bench_banded.py
 """
@@ -55,6 +58,45 @@ def algebra() -> None:
               f"{np.max(np.abs(xd - xb)) / np.max(np.abs(xd)):.1e}")  # fmt: skip
 
 
+def small() -> None:
+    import subprocess
+    import sys
+
+    from cablebend import banded
+
+    print("\nelements | unknowns | Python factor+solve [us] | LAPACK (scipy) [us] | agree to")
+    cable = load_conductor("cardinal").to_cable()
+    tension = 0.26 * cable.rated_tensile_strength
+    for elements in (10, 20, 40, 64):
+        beam = Beam(ConstantSection(1800.0), tension, make_mesh(1.0, elements, math.sqrt(28.3 / tension)))
+        band = beam.band_stiffness(np.linspace(30.0, 1800.0, beam.weights.size))
+        rhs = np.random.default_rng(0).standard_normal(beam.free.size)
+        times: dict[str, list[float]] = {"python": [], "lapack": []}
+        for _ in range(7):
+            start = time.perf_counter()
+            for _ in range(20):
+                xp = banded.solve(banded.cholesky(band), rhs)
+            times["python"].append((time.perf_counter() - start) / 20)
+            start = time.perf_counter()
+            for _ in range(20):
+                xl = cho_solve_banded((cholesky_banded(band), False), rhs)
+            times["lapack"].append((time.perf_counter() - start) / 20)
+        tp, tl = statistics.median(times["python"]), statistics.median(times["lapack"])
+        print(f"{elements:8d} | {beam.free.size:8d} | {tp * 1e6:24.0f} | {tl * 1e6:19.0f} | "
+              f"{np.max(np.abs(xp - xl)) / np.max(np.abs(xl)):.1e}")  # fmt: skip
+    runs: dict[str, list[float]] = {"numpy": [], "numpy+scipy.linalg": []}
+    for _ in range(5):
+        for name, code in (("numpy", "import numpy"), ("numpy+scipy.linalg", "import numpy, scipy.linalg")):
+            start = time.perf_counter()
+            subprocess.run([sys.executable, "-c", code], check=True)
+            runs[name].append(time.perf_counter() - start)
+    base, both = statistics.median(runs["numpy"]), statistics.median(runs["numpy+scipy.linalg"])
+    print(
+        f"import numpy {base * 1e3:.0f} ms, with scipy.linalg {both * 1e3:.0f} ms: "
+        f"scipy.linalg costs {(both - base) * 1e3:.0f} ms (medians of 5 interleaved)"
+    )
+
+
 def growth() -> None:
     cable = load_conductor("cardinal").to_cable()
     tension = 0.26 * cable.rated_tensile_strength
@@ -80,4 +122,5 @@ def growth() -> None:
 
 if __name__ == "__main__":
     algebra()
+    small()
     growth()

@@ -12,7 +12,12 @@ The sections start from a cyclic state (loaded to K_i, reversed to -K_i/2) so th
 update meets stuck, micro-slipping, slipping and reversing wires. Not a test: timings are
 printed, not asserted.
 
-Run: python benchmarks/bench_hysteresis.py
+It also prints the TC update in continued motion (no reversal: a Newton iteration inside a
+load increment) at 10 000 sections and at beam size (60 sections), each next to the time of
+one pass of a fused numpy expression (c = a * b, out=) over the same n x C contacts: the
+update's cost in "passes", the memory-bandwidth reference of issue 10.
+
+Run: OPENBLAS_NUM_THREADS=1 python benchmarks/bench_hysteresis.py
 """
 
 from __future__ import annotations
@@ -27,6 +32,8 @@ from cablebend.section import SectionLaw
 
 SECTIONS = 10_000
 TC_REFERENCE_SECTIONS = 200
+#: The default beam's sections (20 elements x 3 Gauss-Lobatto points).
+BEAM_SECTIONS = 60
 
 
 def reference_sts_update(law: HysteresisLaw, state: SectionState, kappa_new: np.ndarray) -> np.ndarray:
@@ -52,6 +59,16 @@ def prepared(model: str, n: int) -> tuple[HysteresisLaw, SectionState, np.ndarra
     for target in (peak, -0.5 * peak):
         state = law.update(state, target).state
     return law, state, 0.25 * peak
+
+
+def continued(model: str, n: int) -> tuple[HysteresisLaw, SectionState, np.ndarray]:
+    """Sections loaded to K_i and moving on in the same sense (no reversal: the common case of
+    a Newton iteration inside a load increment)."""
+    cable = load_conductor("cardinal").to_cable()
+    law = HysteresisLaw(SectionLaw(cable, 0.26 * cable.rated_tensile_strength, 0.5, model))  # type: ignore[arg-type]
+    peak = np.geomspace(1e-4, 0.1, n)
+    state = law.update(law.initial_state(n), peak).state
+    return law, state, 1.05 * peak
 
 
 def best_of(repeat: int, action: object) -> float:
@@ -106,6 +123,20 @@ def main() -> None:
     slow = best_of(1, per_section) / TC_REFERENCE_SECTIONS
     print(f"TC vectorised       : {fast / SECTIONS * 1e6:8.3f} us per section-update ({fast * 1e3:.1f} ms)")
     print(f"TC loop per section : {slow * 1e6:8.3f} us per section-update  -> speed-up {slow / (fast / SECTIONS):.0f}x")
+    # The memory-bandwidth reference on the same array size: one pass of a fused expression
+    # (read two arrays, write one) over the n x C compliant contacts.
+    contacts = law.idx.size
+    a, b, out = (np.random.default_rng(i).random((SECTIONS, contacts)) for i in range(3))
+    one_pass = best_of(5, lambda: np.multiply(a, b, out=out))
+    print(f"TC reversal update  = {fast / one_pass:.0f} passes of a fused expression over {SECTIONS} x {contacts} "
+          f"({one_pass * 1e3:.2f} ms, {3 * a.nbytes / one_pass / 1e9:.1f} GB/s)")  # fmt: skip
+    for n in (SECTIONS, BEAM_SECTIONS):
+        law_c, state_c, target_c = continued("tc", n)
+        cont = best_of(7, lambda law_c=law_c, state_c=state_c, target_c=target_c: law_c.update(state_c, target_c))
+        a, b, out = (np.random.default_rng(i).random((n, contacts)) for i in range(3))
+        one_pass = best_of(7, lambda a=a, b=b, out=out: np.multiply(a, b, out=out))
+        print(f"TC continued motion, {n:5d} sections: {cont / n * 1e6:8.3f} us per section-update "
+              f"= {cont / one_pass:.0f} passes of a fused expression ({one_pass * 1e6:.1f} us each)")  # fmt: skip
 
 
 if __name__ == "__main__":

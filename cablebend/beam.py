@@ -28,8 +28,8 @@ from dataclasses import dataclass
 from typing import Any, Protocol
 
 import numpy as np
-from scipy.linalg import cho_solve_banded, cholesky_banded
 
+from cablebend import banded
 from cablebend.errors import AnalysisError
 from cablebend.geometry import FloatArray
 
@@ -329,7 +329,7 @@ class Beam:
     def _fixed_factor(self) -> FloatArray:
         """Cholesky factor of the banded stiffness with EI_max at every section, computed once."""
         if self._fixed is None:
-            self._fixed = cholesky_banded(self.band_stiffness(np.full(self.weights.size, self.section.ei_max)))
+            self._fixed = banded.cholesky(self.band_stiffness(np.full(self.weights.size, self.section.ei_max)))
         return self._fixed
 
     def _bounded_tangent(self, update: Any, kappa_c: FloatArray, moment_c: FloatArray, kappa: FloatArray) -> FloatArray:
@@ -385,16 +385,16 @@ class Beam:
                 if not np.all(np.isfinite(band)):
                     break  # a non-finite stiffness (an input far outside the model): not converged
                 try:
-                    factor = cholesky_banded(band)
+                    factor = banded.cholesky(band)
                 except np.linalg.LinAlgError:
                     self.fallbacks["bounded_tangent"] += 1
                     kappa = self.curvatures(trial_u)
                     bounded = self._bounded_tangent(update, kappa_c, moment_c, kappa)
                     try:
-                        factor = cholesky_banded(self.band_stiffness(bounded))
+                        factor = banded.cholesky(self.band_stiffness(bounded))
                     except np.linalg.LinAlgError:
                         break
-            du = cho_solve_banded((factor, False), -r)
+            du = banded.solve(factor, -r)
             # Round-off floor: a correction at round-off level of u, with a residual already
             # small (ROUNDOFF_RTOL of the load, or at the force sums' own round-off floor on fine
             # meshes), is converged (stiff clamp rows).

@@ -879,7 +879,10 @@ def stress(
     yb_range: Annotated[str | None, typer.Option("--yb-range", help="FROM:TO:COUNT, e.g. 0.1mm:1mm:10.")] = None,
     x: Annotated[str, typer.Option("--x", help="Measuring point from the last point of contact.")] = "89mm",
     limit: Annotated[
-        str | None, typer.Option("--limit", help="S-N limit: sbl (CIGRE Safe Border Line, multi-layer ACSR).")
+        str | None,
+        typer.Option(
+            "--limit", help="S-N limit: sbl (CIGRE Safe Border Line, single- or multi-layer by the aluminium layers)."
+        ),
     ] = None,
     cycles_to_failure: Annotated[
         float, typer.Option("--cycles-to-failure", help="Cycles N for the limit (default 5e8).")
@@ -941,9 +944,10 @@ def stress(
         check_beam_size(1, steps * 9, elements)  # one beam run at a time: 2 cycles of 4 quarters + the rise
         _check_plot(plot)
         warn_admissibility(desc, cases, options)
-        from cablebend.stress import amplitude_at_limit, sbl_stress
+        from cablebend.stress import amplitude_at_limit, sbl_family, sbl_stress
 
-        allowed = sbl_stress(cycles_to_failure) if limit == "sbl" else None
+        family = sbl_family(desc.aluminium_layers()) if limit == "sbl" else ""
+        allowed = sbl_stress(cycles_to_failure, family) if limit == "sbl" else None
         bar = _Progress(quiet, f"stress {desc.name}")
         try:
             table = stress_table(
@@ -973,7 +977,7 @@ def stress(
                     y, np.array([table.data["stress_ps_ei_min_mpa"][i] for i in rows]), allowed / 1e6
                 )
                 law = amplitude_at_limit(y, np.array([table.data["stress_total_mpa"][i] for i in rows]), allowed / 1e6)
-                sbl = f"the Safe Border Line ({allowed / 1e6:.4g} MPa at {cycles_to_failure:g} cycles)"
+                sbl = f"the {family} Safe Border Line ({allowed / 1e6:.4g} MPa at {cycles_to_failure:g} cycles)"
                 where = f"Y_b = {ps * 1e3:.4g} mm (PS, EI_min) and {law * 1e3:.4g} mm (section law, total)"
                 _say(quiet, f"  {case.model} at {case.tension_rts:.4g} RTS: {sbl} is reached at {where}; "
                      "nan: outside the amplitudes computed")  # fmt: skip

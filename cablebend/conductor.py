@@ -222,6 +222,12 @@ class Conductor(BaseModel):
         """Number of wires, core included."""
         return 1 + sum(lay.wire_count for lay in self.layers)
 
+    def aluminium_layers(self) -> int:
+        """Helical layers of aluminium or aluminium alloy wires (the layer count that selects
+        the Safe Border Line, cablebend.stress) [-]."""
+        return sum(1 for lay in self.layers if lay.material.lower().startswith(("aluminium", "aluminum"))
+                   and "clad" not in lay.material.lower())  # fmt: skip
+
     def construction(self) -> str:
         """The stranding as datasheets write it: wires per material, outer material first
         (``54/7`` for ACSR Cardinal, ``37`` for an all-aluminium strand)."""

@@ -42,14 +42,25 @@ def format_value(value: object) -> str:
 
 
 def column_cells(values: list[object]) -> list[str]:
-    """The cells of one column (``format_value`` of each), column-wise: a column of floats, the
-    common case, is formatted by one ``repr`` per value without per-cell type dispatch."""
-    if values and all(type(v) is float for v in values):
-        if any(v in (math.inf, -math.inf) for v in values):
+    """The cells of one column (``format_value`` of each), column-wise and at C speed where it
+    can be: a column of floats is one ``repr`` per value through ``map`` (NaN, "not
+    applicable", an empty cell); a column of one repeated value (the key columns of a case) is
+    formatted once. Equal values of different types (True, 1, 1.0) are told apart."""
+    if not values:
+        return []
+    types = set(map(type, values))
+    if types == {float}:
+        if math.inf in values or -math.inf in values:
             from cablebend.errors import AnalysisError
 
             raise AnalysisError("a result is infinite; nothing was written: report the conductor file and the command")
-        return ["" if v != v else repr(v) for v in values]  # v != v: NaN, an empty cell
+        cells = list(map(repr, values))
+        if "nan" in cells:
+            cells = ["" if cell == "nan" else cell for cell in cells]
+        return cells
+    first = values[0]
+    if len(types) == 1 and values.count(first) == len(values):
+        return [format_value(first)] * len(values)
     return [format_value(v) for v in values]
 
 

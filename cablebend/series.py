@@ -43,10 +43,19 @@ from cablebend.geometry import FloatArray
 
 IntArray = np.ndarray
 
-#: Newton iterations of the branch solve; both iterations start on the convex side of the
-#: root and converge monotonically and quadratically (6 reach rounding from any start).
-_NEWTON_STEPS = 8
-#: A Newton step below this (relative to x; absolute in z) is at rounding: stop iterating.
+#: Newton iterations of the branch solve, at most; both iterations converge monotonically and
+#: quadratically. Every element takes _LOW_STEPS (in w) or _HIGH_STEPS (in z) steps, which
+#: reach rounding from any start (measured over c in [0, 1e5] and the whole range of tau:
+#: the last step is below 1.2e-10 w, resp. step^2 / z below 3e-22); an element that has not
+#: (outside that range) goes on alone, up to _NEWTON_STEPS.
+_NEWTON_STEPS = 12
+_LOW_STEPS = 4
+_HIGH_STEPS = 5
+#: Newton's error after a step is about (F'' / 2F') times the step squared. In w (x <= 1/2,
+#: z >= 0.79) that factor is at most 1.6, so a step below 1e-8 w leaves an error below
+#: 1.6e-16 w^2, at rounding.
+_LOW_QUADRATIC = 1e-8
+#: In z the factor is at most 1 / z: converged when step^2 <= _CONVERGED z (error <= 4e-16).
 _CONVERGED = 4e-16
 #: Branch-solve switch: below this load ratio x Newton runs in x, above it in z = (1 - x)^(1/3).
 _X_SWITCH = 0.5
@@ -64,11 +73,20 @@ def mindlin_shape(x: FloatArray) -> FloatArray:
 def solve_branch(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:
     """Solve tau = x + c g(x) for the load ratio x in [0, 1]; also dx/dtau [-].
 
-    tau is the imposed stick increment along the curve over its capacity; tau >= 1 + c is gross
-    slip (x = 1, dx/dtau = 0). For x <= 1/2 Newton runs on F(x) = x + c g(x) - tau from
-    x_0 = tau / (1 + 2c/3) >= root (g(x) >= 2x/3); above, on z^3 + c z^2 = 1 + c - tau with
-    z = (1 - x)^(1/3) from z_0 = min(sqrt(R / c), R^(1/3), 1) >= root. Both functions are
-    increasing and convex on their intervals, so the iterates decrease monotonically to the root.
+    With z = (1 - x)^(1/3) (x = 1 - z^3, g = 1 - z^2, TC paper Eq. (15)) the equation is the
+    cubic z^3 + c z^2 = 1 + c - tau, so Newton needs no transcendental function. It is solved
+    in the variable that keeps full precision where the root lies:
+
+    * x <= 1/2: in w = 1 - z, F(w) = w ((3 + 2c) - (3 + c) w + w^2) - tau, with
+      x = w (3 - 3w + w^2) and g = w (2 - w) free of cancellation at small w. F is increasing
+      and concave on [0, 1], and w_0 = tau / (3 + 2c) has F(w_0) <= 0, so the iterates
+      increase monotonically to the root;
+    * above: in z, z^3 + c z^2 - R, R = 1 + c - tau, from z_0 = min(sqrt(R / c), R^(1/3), 1)
+      >= root; the function is increasing and convex, so the iterates decrease to the root.
+
+    Newton is invariant under the affine change w = 1 - z: both regimes iterate on the same
+    cubic, they differ only in where rounding is small. dx/dtau = 1 / (1 + c g'(x)) with
+    g'(x) = (2/3) / z, i.e. z / (z + 2c/3).
 
     Args:
         tau: Normalised imposed increment (>= 0) [-].
@@ -77,36 +95,65 @@ def solve_branch(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray
     tau = np.asarray(tau, dtype=np.float64)
     c = np.broadcast_to(np.asarray(c, dtype=np.float64), tau.shape)
     tau = np.clip(tau, 0.0, 1.0 + c)
-    x = np.zeros_like(tau)
-    slope = np.zeros_like(tau)
     low = tau <= _X_SWITCH + c * (1.0 - _X_SWITCH ** (2.0 / 3.0))
+    if low.all():
+        return _solve_low(tau, c)
+    x = np.empty_like(tau)
+    slope = np.empty_like(tau)
     if low.any():
-        t_l, c_l = tau[low], c[low]
-        xl = t_l / (1.0 + (2.0 / 3.0) * c_l)
-        for _ in range(_NEWTON_STEPS):
-            deriv = 1.0 + c_l * (2.0 / 3.0) * (1.0 - xl) ** (-1.0 / 3.0)
-            change = (xl + c_l * mindlin_shape(xl) - t_l) / deriv
-            xl = xl - change
-            if np.all(np.abs(change) <= _CONVERGED * xl):  # typically after 4 steps
-                break
-        xl = np.clip(xl, 0.0, _X_SWITCH)
-        x[low] = xl
-        slope[low] = 1.0 / (1.0 + c_l * (2.0 / 3.0) * (1.0 - xl) ** (-1.0 / 3.0))
+        x[low], slope[low] = _solve_low(tau[low], c[low])
     high = ~low
-    if high.any():
-        t_h, c_h = tau[high], c[high]
-        rest = np.maximum(1.0 + c_h - t_h, 0.0)
-        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # tiny c: rest / c -> inf, then min
-            z = np.minimum(np.minimum(np.where(c_h > 0.0, np.sqrt(rest / c_h), np.inf), np.cbrt(rest)), 1.0)
-            for _ in range(_NEWTON_STEPS):
-                deriv = 3.0 * z * z + 2.0 * c_h * z
-                change = np.where(deriv > 0.0, (z * z * z + c_h * z * z - rest) / deriv, 0.0)
-                z = np.maximum(z - change, 0.0)
-                if np.all(np.abs(change) <= _CONVERGED):  # typically after 6 steps
-                    break
-            x[high] = 1.0 - z * z * z
-            slope[high] = np.where(z > 0.0, z / (z + (2.0 / 3.0) * c_h), 0.0)
+    x[high], slope[high] = _solve_high(tau[high], c[high])
     return x, slope
+
+
+def _solve_low(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """``solve_branch`` for x <= 1/2: Newton in w = 1 - z from the concave side [-]."""
+    a = 3.0 + 2.0 * c
+    b = 3.0 + c
+    w = tau / a
+
+    def newton(w: FloatArray, tau: FloatArray, a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
+        change = (((w - b) * w + a) * w - tau) / ((3.0 * w - 2.0 * b) * w + a)
+        return w - change, change
+
+    for _ in range(_LOW_STEPS):
+        w, change = newton(w, tau, a, b)
+    # Each element's iterations depend on its own values only (not on the other elements of
+    # the array), so results do not depend on how the curvatures are blocked.
+    open_ = np.abs(change) > _LOW_QUADRATIC * w
+    for _ in range(_NEWTON_STEPS - _LOW_STEPS):
+        if not open_.any():
+            break
+        w[open_], change = newton(w[open_], tau[open_], a[open_], b[open_])
+        open_[open_] = np.abs(change) > _LOW_QUADRATIC * w[open_]
+    w = np.clip(w, 0.0, 1.0 - _X_SWITCH ** (1.0 / 3.0))
+    z = 1.0 - w
+    x = ((w - 3.0) * w + 3.0) * w
+    return x, z / (z + (2.0 / 3.0) * c)
+
+
+def _solve_high(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """``solve_branch`` for x > 1/2: Newton in z from the convex side [-]."""
+    rest = np.maximum(1.0 + c - tau, 0.0)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # tiny c: rest / c -> inf, then min
+        z = np.minimum(np.minimum(np.where(c > 0.0, np.sqrt(rest / c), np.inf), np.cbrt(rest)), 1.0)
+
+        def newton(z: FloatArray, c: FloatArray, rest: FloatArray) -> tuple[FloatArray, FloatArray]:
+            deriv = (3.0 * z + 2.0 * c) * z
+            change = np.where(deriv > 0.0, ((z + c) * z * z - rest) / deriv, 0.0)
+            return np.maximum(z - change, 0.0), change
+
+        for _ in range(_HIGH_STEPS):
+            z, change = newton(z, c, rest)
+        open_ = change * change > _CONVERGED * z
+        for _ in range(_NEWTON_STEPS - _HIGH_STEPS):
+            if not open_.any():
+                break
+            z[open_], change = newton(z[open_], c[open_], rest[open_])
+            open_[open_] = change * change > _CONVERGED * z[open_]
+        slope = np.where(z > 0.0, z / (z + (2.0 / 3.0) * c), 0.0)
+    return 1.0 - z * z * z, slope
 
 
 def tension_span(dt: FloatArray, cap: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -217,6 +264,10 @@ def step(
     t1 = t and d the sense of continued motion, it returns the tangent of that motion (the
     caller keeps the committed state). d = 0 marks inert elements (S = 0): nothing changes.
 
+    Lean by construction (issue 10): the reversal bookkeeping runs only where an element
+    reverses, the loop closure only where a reversal point is stored, and sign tests use
+    products of the -1/0/+1 flags (d last < 0: a reversal; d slip > 0: continued gross slip).
+
     Args:
         state: Committed state.
         t1: New imposed increments (n, C) [N].
@@ -232,19 +283,19 @@ def step(
     stack_f, stack_t, depth, outer = state.stack_f, state.stack_t, state.depth, state.outer
     slip, slipped = state.slip, state.slipped
     moving = d != 0
-    reverse = moving & (state.last != 0) & (state.last != d)
-    # A gross slip reversed: every Jenkins element is at its limit; one reversal point remains.
-    from_slip = reverse & (slip != 0)
-    # A stuck or micro-slipping element reversed: push the reversal point (Masing memory).
-    push = reverse & (slip == 0)
-    if from_slip.any() or push.any():
+    reverse = d * state.last < 0
+    if reverse.any():
+        # A gross slip reversed: every Jenkins element is at its limit; one reversal point remains.
+        from_slip = reverse & (slip != 0)
+        # A stuck or micro-slipping element reversed: push the reversal point (Masing memory).
+        push = reverse & (slip == 0)
         stack_f, stack_t = stack_f.copy(), stack_t.copy()
         if int(np.max(np.where(push, depth, 0))) + 1 > stack_f.shape[2]:
             grow = stack_f.shape[2]
             stack_f = np.concatenate([stack_f, np.zeros((n, m, grow))], axis=2)
             stack_t = np.concatenate([stack_t, np.zeros((n, m, grow))], axis=2)
         slot = np.where(from_slip, 0, depth)
-        rows, cols = np.nonzero(from_slip | push)
+        rows, cols = np.nonzero(reverse)
         stack_f[rows, cols, slot[rows, cols]] = state.f[rows, cols]
         stack_t[rows, cols, slot[rows, cols]] = state.t[rows, cols]
         # The first reversal point fixes where its branch rejoins the envelope (outer_bound).
@@ -255,21 +306,28 @@ def step(
             outer[r0, c0] = outer_bound(state.f[r0, c0], state.t[r0, c0], df_[r0, c0], up[c0], down[c0], c[c0])
         depth = np.where(from_slip, 1, np.where(push, depth + 1, depth))
         slip = np.where(from_slip, 0, slip)
-    sliding = moving & (slip != 0) & (slip == d)
-    curve = ~sliding & moving
+    sliding = d * slip > 0
+    curve = moving & ~sliding
     # Masing memory: close every loop the new point passes. At depth 1 the bound is where the
     # branch rejoins the opposite virgin curve (``outer``).
-    for _ in range(stack_f.shape[2] + 1):
-        deep = depth >= 2
-        bound = np.where(deep, _take(stack_t, depth - 2), outer) if deep.any() else outer
-        passes = curve & (depth >= 1) & (df_ * (t1 - bound) >= 0.0)
-        if not passes.any():
-            break
-        depth = np.where(passes, np.where(deep, depth - 2, 0), depth)
-    top = depth - 1
-    f_r = np.where(depth >= 1, _take(stack_f, top), 0.0)
-    t_r = np.where(depth >= 1, _take(stack_t, top), 0.0)
-    cap = np.where(depth >= 1, span_cap, cap_d)
+    stored = depth >= 1
+    if stored.any():
+        for _ in range(stack_f.shape[2] + 1):
+            deep = depth >= 2
+            bound = np.where(deep, _take(stack_t, depth - 2), outer) if deep.any() else outer
+            passes = curve & stored & (df_ * (t1 - bound) >= 0.0)
+            if not passes.any():
+                break
+            depth = np.where(passes, np.where(deep, depth - 2, 0), depth)
+            stored = depth >= 1
+    if stored.any():
+        top = depth - 1
+        f_r = np.where(stored, _take(stack_f, top), 0.0)
+        t_r = np.where(stored, _take(stack_t, top), 0.0)
+        cap = np.where(stored, span_cap, cap_d)
+    else:
+        f_r = t_r = np.zeros((n, m))
+        cap = cap_d
     dt = np.maximum(df_ * (t1 - t_r), 0.0)
     span, slope = tension_span(dt, cap, c)
     f_curve = f_r + df_ * span
@@ -277,11 +335,11 @@ def step(
     # reaches the capacity of the sense of motion.
     limit = df_ * cap_d
     reach = np.isfinite(cap_d) & (df_ * (f_curve - limit) >= -1e-12 * np.abs(limit))
-    reach |= (depth == 0) & slipped
+    reach |= ~stored & slipped
     new_slip = curve & reach
-    f_new = np.where(new_slip, limit, f_curve)
-    f_new = np.where(sliding | ~moving, state.f, f_new)
-    slope = np.where(new_slip | sliding | ~moving, 0.0, slope)
+    held = new_slip | ~curve  # at the limit, sliding, or inert: df/dt = 0
+    f_new = np.where(new_slip, limit, np.where(curve, f_curve, state.f))
+    slope = np.where(held, 0.0, slope)
     trial = ContactState(
         t=np.where(moving, t1, state.t),
         f=f_new,

@@ -21,8 +21,11 @@ assumptions: docs/stress.md.
   wire by wire, the tension increments Delta T: the outer wire's stress amplitude from its
   own bending E_a d_a kappa / 2 plus its axial part Delta T / A, for the most loaded wire.
 * **Safe Border Line** (CIGRE SC22 WG04, 1979/1985; EPRI Orange Book, "Fatigue of overhead
-  conductors"): the idealised (PS) stress amplitude a multi-layer ACSR withstands for N
-  cycles, sigma_a = 450 N^{-0.2} MPa for N <= 2e7 and 263 N^{-0.17} MPa beyond.
+  conductors", Safe Border Line method): the idealised (PS) stress amplitude a conductor
+  withstands for N cycles, sigma_a = A N^b, for conductors with more than one aluminium
+  layer A = 450 MPa, b = -0.2 for N <= 2e7 and A = 263 MPa, b = -0.17 beyond; with one
+  aluminium layer A = 730 MPa, b = -0.2 and A = 430 MPa, b = -0.17 (the single-layer
+  constants as RTE's pallas-stranded-cable implements them from the Orange Book, §3-30).
 """
 
 from __future__ import annotations
@@ -68,12 +71,30 @@ def ps_factor(youngs_modulus: float, diameter: float, tension: float, ei: float,
     return youngs_modulus * diameter * p * p / (4.0 * denominator)
 
 
-def sbl_stress(cycles: float) -> float:
-    """CIGRE Safe Border Line for multi-layer ACSR: allowed idealised stress amplitude [Pa]
-    after ``cycles`` cycles (450 N^-0.2 MPa up to 2e7 cycles, 263 N^-0.17 MPa beyond)."""
-    if cycles <= 2e7:
-        return float(450e6 * cycles**-0.2)
-    return float(263e6 * cycles**-0.17)
+#: Safe Border Line constants (A [Pa], b [-]) below and above SBL_KNEE cycles, by the number
+#: of aluminium layers (module docstring for the sources).
+SBL_CONSTANTS = {"single-layer": ((730e6, -0.2), (430e6, -0.17)), "multi-layer": ((450e6, -0.2), (263e6, -0.17))}
+SBL_KNEE = 2e7
+
+
+def sbl_family(aluminium_layers: int) -> str:
+    """The Safe Border Line a conductor falls under: ``single-layer`` (one aluminium layer) or
+    ``multi-layer``; InputError for a conductor without aluminium layers (the line was drawn
+    through tests of aluminium and ACSR conductors, not of steel strands)."""
+    if aluminium_layers < 1:
+        raise InputError("--limit sbl: the Safe Border Line applies to conductors with aluminium layers; "
+                         "this conductor has none")  # fmt: skip
+    return "single-layer" if aluminium_layers == 1 else "multi-layer"
+
+
+def sbl_stress(cycles: float, family: str = "multi-layer") -> float:
+    """CIGRE Safe Border Line: allowed idealised (PS) stress amplitude [Pa] after ``cycles``
+    cycles, sigma_a = A N^b (SBL_CONSTANTS; multi-layer 450 N^-0.2 MPa up to 2e7 cycles and
+    263 N^-0.17 MPa beyond, single-layer 730 N^-0.2 and 430 N^-0.17)."""
+    (a_low, b_low), (a_high, b_high) = SBL_CONSTANTS[family]
+    if cycles <= SBL_KNEE:
+        return float(a_low * cycles**b_low)
+    return float(a_high * cycles**b_high)
 
 
 @dataclass(frozen=True)

@@ -93,6 +93,29 @@ def test_safe_border_line_is_continuous_and_decreasing() -> None:
     assert sbl_stress(5e8) == pytest.approx(263e6 * 5e8**-0.17, rel=ROUNDING_RTOL)
 
 
+def test_safe_border_line_single_layer_constants_and_family() -> None:
+    """Single-layer SBL (one aluminium layer): 730 N^-0.2 MPa up to 2e7 cycles, 430 N^-0.17
+    beyond (step 2.5 % at the knee with these rounded constants); the family follows the
+    number of aluminium layers, and a strand without aluminium has no SBL."""
+    from cablebend.conductor import load_conductor
+    from cablebend.errors import InputError
+    from cablebend.stress import sbl_family
+
+    assert sbl_stress(1e6, "single-layer") == pytest.approx(730e6 * 1e6**-0.2, rel=ROUNDING_RTOL)
+    assert sbl_stress(5e8, "single-layer") == pytest.approx(430e6 * 5e8**-0.17, rel=ROUNDING_RTOL)
+    step = sbl_stress(2e7, "single-layer") / sbl_stress(2e7 * (1 + 1e-12), "single-layer")
+    assert step == pytest.approx(1.025, abs=0.001)
+    assert sbl_stress(5e8, "single-layer") > sbl_stress(5e8, "multi-layer")
+    families = {n: sbl_family(load_conductor(n).aluminium_layers()) for n in ("raven", "drake", "cardinal", "petunia")}
+    assert families == {"raven": "single-layer", "drake": "multi-layer", "cardinal": "multi-layer",
+                        "petunia": "multi-layer"}  # fmt: skip
+    with pytest.raises(InputError, match="aluminium"):
+        sbl_family(load_conductor("s32").aluminium_layers())
+    runner = CliRunner()
+    result = runner.invoke(app, ["stress", "s32", "--yb", "0.1mm", "--limit", "sbl"])
+    assert result.exit_code == 2 and "aluminium" in result.stderr and "Traceback" not in result.stderr
+
+
 def test_amplitude_at_limit_interpolates() -> None:
     import numpy as np
 
@@ -111,7 +134,7 @@ def test_stress_command_csv_and_limits() -> None:
     assert [float(r["yb_m"]) for r in rows] == [1e-4, 3e-4]
     assert all(float(r["stress_total_mpa"]) >= float(r["stress_bending_mpa"]) for r in rows)
     assert float(rows[0]["limit_stress_mpa"]) == pytest.approx(sbl_stress(5e8) / 1e6, rel=ROUNDING_RTOL)
-    assert "Safe Border Line" in result.stderr
+    assert "multi-layer Safe Border Line" in result.stderr
     bad = runner.invoke(app, ["stress", "cardinal", "--yb", "0.1mm", "--x", "100m"])
     assert bad.exit_code == 2 and "--x" in bad.stderr
     none = runner.invoke(app, ["stress", "cardinal"])
