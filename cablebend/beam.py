@@ -282,27 +282,28 @@ class Beam:
         fe = fe + np.einsum("ekl,el->ek", self.kg_e, u[self.dofs])
         return np.asarray(np.bincount(self.dofs.ravel(), weights=fe.ravel(), minlength=self.ndof), dtype=np.float64)
 
-    def _residual(
-        self, moment: FloatArray, tangent: FloatArray, u: FloatArray, ext: FloatArray
-    ) -> tuple[FloatArray, float]:
-        """Free-dof residual [N] and its round-off floor: ROUNDING_FACTOR x eps x the norm of
-        the summed |terms| of every nodal force, the curvature's own cancellation
-        (kappa = B u, |B| |u| >> |kappa| on small elements) carried through the tangent. On fine
-        meshes the clamp rows sum terms of order EI/h^3 u that cancel; the residual then stalls
-        above 1e-7 of the load (1e-5 at 2000 elements, 3e-3 at 10 000, measured), where no
-        iteration can reduce it further."""
+    def _residual(self, moment: FloatArray, u: FloatArray, ext: FloatArray) -> FloatArray:
+        """Free-dof residual: internal minus external nodal forces [N]."""
         ne = self.h.size
         bend = np.einsum("eqk,eq->ek", self.b, (self.weights * moment).reshape(ne, 3))
         geo = np.einsum("ekl,el->ek", self.kg_e, u[self.dofs])
+        f = np.bincount(self.dofs.ravel(), weights=(bend + geo).ravel(), minlength=self.ndof)
+        return np.asarray((f - ext)[self.free], dtype=np.float64)
+
+    def _roundoff_floor(self, moment: FloatArray, tangent: FloatArray, u: FloatArray, ext: FloatArray) -> float:
+        """Round-off floor of the residual [N]: ROUNDING_FACTOR x eps x the norm of the summed
+        |terms| of every nodal force, the curvature's own cancellation (kappa = B u,
+        |B| |u| >> |kappa| on small elements) carried through the tangent. On fine meshes the
+        clamp rows sum terms of order EI/h^3 u that cancel; the residual then stalls above 1e-7
+        of the load (1e-5 at 2000 elements, 3e-3 at 10 000, measured), where no iteration can
+        reduce it further. Computed only when Newton's correction is at round-off level."""
+        ne = self.h.size
         spread = np.einsum("eqk,ek->eq", np.abs(self.b), np.abs(u[self.dofs])).ravel()
         moment_size = np.abs(moment) + np.abs(tangent) * spread
         size = np.einsum("eqk,eq->ek", np.abs(self.b), (self.weights * moment_size).reshape(ne, 3))
         size = size + np.einsum("ekl,el->ek", np.abs(self.kg_e), np.abs(u[self.dofs]))
-        flat = self.dofs.ravel()
-        f = np.bincount(flat, weights=(bend + geo).ravel(), minlength=self.ndof)
-        total = np.bincount(flat, weights=size.ravel(), minlength=self.ndof) + np.abs(ext)
-        floor = ROUNDING_FACTOR * float(np.finfo(np.float64).eps) * float(np.linalg.norm(total[self.free]))
-        return (f - ext)[self.free], floor
+        total = np.bincount(self.dofs.ravel(), weights=size.ravel(), minlength=self.ndof) + np.abs(ext)
+        return ROUNDING_FACTOR * float(np.finfo(np.float64).eps) * float(np.linalg.norm(total[self.free]))
 
     def _element_stiffness(self, tangent: FloatArray) -> FloatArray:
         """Element tangent stiffness ∫ B^T EI_t B dx + K_g, shape (elements, 4, 4) [N/m]."""
@@ -370,7 +371,7 @@ class Beam:
         ext = np.zeros(2 * self.nodes)
         ext[self.load_dof] = force
         free = self.free
-        r, floor = self._residual(update.moment, update.tangent, trial_u, ext)
+        r = self._residual(update.moment, trial_u, ext)
         norm = float(np.linalg.norm(r))
         for iteration in range(1, (FIXED_ITERATIONS if fixed else MAX_ITERATIONS) + 1):
             if norm <= RESIDUAL_RTOL * scale:
@@ -399,19 +400,22 @@ class Beam:
             # small (ROUNDOFF_RTOL of the load, or at the force sums' own round-off floor on fine
             # meshes), is converged (stiff clamp rows).
             at_roundoff = np.max(np.abs(du)) <= CORRECTION_RTOL * max(float(np.max(np.abs(trial_u))), 1e-300)
-            if at_roundoff and norm <= max(ROUNDOFF_RTOL * scale, floor):
+            if at_roundoff and (
+                norm <= ROUNDOFF_RTOL * scale
+                or norm <= self._roundoff_floor(update.moment, update.tangent, trial_u, ext)
+            ):
                 return trial_u, update.state, update.moment, iteration - 1, update
             step = 1.0
             for _ in range(6):  # backtracking only when the full step makes the residual explode
                 cand = trial_u.copy()
                 cand[free] += step * du
                 cand_update = self.section.update(state, self.curvatures(cand))
-                cand_r, cand_floor = self._residual(cand_update.moment, cand_update.tangent, cand, ext)
+                cand_r = self._residual(cand_update.moment, cand, ext)
                 cand_norm = float(np.linalg.norm(cand_r))
                 if cand_norm < LINE_SEARCH_GROWTH * norm or step < 0.1:
                     break
                 step *= 0.5
-            trial_u, update, r, norm, floor = cand, cand_update, cand_r, cand_norm, cand_floor
+            trial_u, update, r, norm = cand, cand_update, cand_r, cand_norm
             if not np.all(np.isfinite(trial_u)):
                 break
         raise _NoConvergenceError

@@ -57,6 +57,8 @@ _HIGH_STEPS = 5
 _LOW_QUADRATIC = 1e-8
 #: In z the factor is at most 1 / z: converged when step^2 <= _CONVERGED z (error <= 4e-16).
 _CONVERGED = 4e-16
+#: Floor of the z-Newton derivative (a 0/0 at z = 0 becomes a zero step).
+_TINY = 1e-300
 #: Branch-solve switch: below this load ratio x Newton runs in x, above it in z = (1 - x)^(1/3).
 _X_SWITCH = 0.5
 
@@ -140,8 +142,10 @@ def _solve_high(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]
         z = np.minimum(np.minimum(np.where(c > 0.0, np.sqrt(rest / c), np.inf), np.cbrt(rest)), 1.0)
 
         def newton(z: FloatArray, c: FloatArray, rest: FloatArray) -> tuple[FloatArray, FloatArray]:
+            # deriv = 0 only at z = 0 = rest (gross slip reached), where the numerator is 0 too:
+            # the floor turns 0/0 into a zero step without a separate selection.
             deriv = (3.0 * z + 2.0 * c) * z
-            change = np.where(deriv > 0.0, ((z + c) * z * z - rest) / deriv, 0.0)
+            change = ((z + c) * z * z - rest) / np.maximum(deriv, _TINY)
             return np.maximum(z - change, 0.0), change
 
         for _ in range(_HIGH_STEPS):
