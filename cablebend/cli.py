@@ -978,9 +978,15 @@ def stress(
                 )
                 law = amplitude_at_limit(y, np.array([table.data["stress_total_mpa"][i] for i in rows]), allowed / 1e6)
                 sbl = f"the {family} Safe Border Line ({allowed / 1e6:.4g} MPa at {cycles_to_failure:g} cycles)"
-                where = f"Y_b = {ps * 1e3:.4g} mm (PS, EI_min) and {law * 1e3:.4g} mm (section law, total)"
-                _say(quiet, f"  {case.model} at {case.tension_rts:.4g} RTS: {sbl} is reached at {where}; "
-                     "nan: outside the amplitudes computed")  # fmt: skip
+                span = f"{y.min() * 1e3:.4g}-{y.max() * 1e3:.4g} mm"
+
+                def reached(value: float, span: str = span) -> str:
+                    if math.isfinite(value):
+                        return f"reaches it at Y_b = {value * 1e3:.4g} mm"
+                    return f"does not reach it within Y_b = {span}"
+
+                _say(quiet, f"  {case.model} at {case.tension_rts:.4g} RTS, {sbl}: the PS stress (EI_min) "
+                     f"{reached(ps)}, the section law's total stress {reached(law)}")  # fmt: skip
         _summary(quiet, "stress", desc.name, cases, f"{amplitudes.size} amplitudes at x = {point:g} m", start)
 
     _run(body)

@@ -135,6 +135,8 @@ def test_stress_command_csv_and_limits() -> None:
     assert all(float(r["stress_total_mpa"]) >= float(r["stress_bending_mpa"]) for r in rows)
     assert float(rows[0]["limit_stress_mpa"]) == pytest.approx(sbl_stress(5e8) / 1e6, rel=ROUNDING_RTOL)
     assert "multi-layer Safe Border Line" in result.stderr
+    # where the line is not reached within the amplitudes computed, stderr says so (no "nan")
+    assert "reach" in result.stderr and "nan" not in result.stderr
     bad = runner.invoke(app, ["stress", "cardinal", "--yb", "0.1mm", "--x", "100m"])
     assert bad.exit_code == 2 and "--x" in bad.stderr
     none = runner.invoke(app, ["stress", "cardinal"])
