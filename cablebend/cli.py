@@ -666,6 +666,24 @@ def loop(
         import numpy as np
 
         _check_plot(plot)
+        if path_values is not None and plot is None:  # block by block: memory bounded whatever the history
+            from cablebend.io import table_chunks
+            from cablebend.tables import loop_history_blocks
+
+            shells: list[Any] = []
+            bar = _Progress(quiet, f"loop {desc.name}")
+            try:
+                blocks = loop_history_blocks(desc.to_cable(), cases, options, np.array(path_values), bar)
+                with out:
+                    write_metadata(out, ctx, [(conductor, desc)], history)
+                    out.write("-o", table_chunks(blocks, shells, fmt))
+            finally:
+                bar.stop()
+            for shell in shells:
+                for note in shell.notes:
+                    _say(quiet, f"  {note}")
+            _summary(quiet, "loop", desc.name, cases, f"{len(cases) * (len(path_values) + 1)} rows", start)
+            return
         bar = _Progress(quiet, f"loop {desc.name}")
         try:
             table, energy = loop_tables(

@@ -38,7 +38,7 @@ Readings and their justification: docs/hysteresis.md; notes/physics.md §8.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -751,19 +751,35 @@ class History:
     state: SectionState | None = None
 
 
-def run_history(law: HysteresisLaw, kappa: FloatArray) -> History:
-    """Drive sections through the rows of ``kappa`` (row 0 must be 0: unbent), committing
-    every step. Returns moment and tangent at every row."""
+def run_history(law: HysteresisLaw, kappa: FloatArray, state: SectionState | None = None) -> History:
+    """Drive sections through the rows of ``kappa``, committing every step. Returns moment and
+    tangent at every row.
+
+    Args:
+        law: The section law.
+        kappa: (steps, n) curvatures [1/m]; from the unbent state, row 0 must be 0.
+        state: Committed state to continue from (None: unbent), so that a long history can run
+            in blocks with the memory of one block (``history_blocks``), the same numbers.
+    """
     steps, n = kappa.shape
-    state = law.initial_state(n)
+    if state is None:
+        state = law.initial_state(n)
     moment = np.zeros((steps, n))
     tangent = np.zeros((steps, n))
-    first = law.update(state, kappa[0])
-    moment[0], tangent[0], state = first.moment, first.tangent, first.state
-    for i in range(1, steps):
+    for i in range(steps):
         result = law.update(state, kappa[i])
         moment[i], tangent[i], state = result.moment, result.tangent, result.state
     return History(kappa, moment, tangent, state)
+
+
+def history_blocks(law: HysteresisLaw, kappa: FloatArray, block: int) -> Iterator[History]:
+    """``run_history`` of the rows of ``kappa`` in consecutive blocks of at most ``block``
+    rows, each continuing from the state the previous one committed (memory of one block)."""
+    state = None
+    for start in range(0, kappa.shape[0], block):
+        part = run_history(law, kappa[start : start + block], state)
+        state = part.state
+        yield part
 
 
 def loop_energy(history: History, rows: tuple[int, int]) -> FloatArray:

@@ -91,7 +91,8 @@ KAPPA_MIN = 1e-5
 KAPPA_MAX = 0.3
 POINTS = 121
 #: Resource limits, checked before any allocation (docs/cli.md): ``ei`` streams its table, so
-#: its bound is time (3e6 points: 31 s, 139 MB); a loop holds its whole history (8 floats per
+#: its bound is time (3e6 points: 31 s, 139 MB); so does ``loop --history`` (1e6 steps:
+#: 175 MB); a cyclic loop holds its whole path for the energy per cycle (8 floats per
 #: section-step, and the table as Python floats: 2e6 steps peaked at 2.2 GB, 1e6 at 1.12 GB).
 MAX_POINTS = 10_000_000
 MAX_CYCLES = 10_000
@@ -441,6 +442,59 @@ def _hysteresis(cable: Cable, case: Case, options: ModelOptions) -> HysteresisLa
     from cablebend.hysteresis import HysteresisLaw
 
     return HysteresisLaw(_law(cable, case, options))
+
+
+#: History steps per block of ``loop_history_blocks`` (a block of 20 columns is ~10 MB as
+#: Python floats) [-].
+HISTORY_BLOCK = 16384
+
+
+def loop_history_blocks(
+    cable: Cable,
+    cases: Sequence[Case],
+    options: ModelOptions,
+    history: np.ndarray,
+    progress: Callable[[int, int], None] | None = None,
+    block: int = HISTORY_BLOCK,
+) -> Iterator[Table]:
+    """The ``loop --history`` table as consecutive blocks of at most ``block`` rows, case by
+    case, the section state carried from block to block (``hysteresis.history_blocks``): the
+    same rows as ``loop_tables`` with the memory of one block, whatever the history's length.
+    A case's full-stick note rides on its last block.
+
+    Raises:
+        AnalysisError: if any value is not finite (never written as a plausible CSV).
+    """
+    from cablebend.hysteresis import history_blocks
+
+    kappa = np.concatenate([[0.0], np.asarray(history, dtype=np.float64)])[:, None]
+    for number, case in enumerate(cases):
+        if progress is not None:
+            progress(number, len(cases))
+        start = 0
+        part = None
+        for part in history_blocks(_hysteresis(cable, case, options), kappa, block):
+            _finite(part.moment, case, "moment")
+            _finite(part.tangent, case, "tangent")
+            rows = part.kappa.shape[0]
+            table = Table(LOOP_COLUMNS)
+            table.extend(
+                **_keys(case, cable, options),
+                cycle=np.zeros(rows, dtype=int),
+                step=np.arange(start, start + rows),
+                curvature_1_per_m=part.kappa[:, 0],
+                moment_n_m=part.moment[:, 0],
+                ei_tangent_n_m2=part.tangent[:, 0],
+            )
+            start += rows
+            if start == kappa.shape[0]:
+                stick = getattr(part.state, "full_stick", None)
+                if case.model == "sts" and stick is not None and bool(stick.all()):
+                    table.notes.append(
+                        f"sts at {case.tension:g} N, mu = {case.mu:g}: the section never left full stick and ran "
+                        "the closed-form EI_max law"
+                    )
+            yield table
 
 
 def loop_tables(

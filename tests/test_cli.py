@@ -636,6 +636,42 @@ def test_ei_blocks_concatenate_to_the_whole_table() -> None:
     assert ",".join(blocks[0].columns) + "\n" + "".join(rows_text(b) for b in blocks) == whole
 
 
+def test_loop_history_blocks_concatenate_to_the_whole_table() -> None:
+    """Issue 10: loop --history streams block by block (bounded memory, the state carried from
+    block to block); the blocks are the table loop_tables builds, to the bit, for both models."""
+    from cablebend.cases import build_cases
+    from cablebend.conductor import load_conductor
+    from cablebend.io import rows_text, table_text
+    from cablebend.tables import loop_history_blocks, loop_tables
+
+    cable = load_conductor("cardinal").to_cable()
+    rts = cable.rated_tensile_strength
+    cases = build_cases(["sts", "tc"], [(0.26 * rts, 0.26)], [0.5])
+    history = 0.03 * np.sin(np.linspace(0.0, 6.0 * np.pi, 61)) * np.linspace(0.2, 1.0, 61)
+    blocks = list(loop_history_blocks(cable, cases, ModelOptions(), history, block=7))
+    assert max(len(b.data["step"]) for b in blocks) == 7
+    whole, _ = loop_tables(cable, cases, ModelOptions(), None, history=history)
+    assert ",".join(blocks[0].columns) + "\n" + "".join(rows_text(b) for b in blocks) == table_text(whole)
+
+
+def test_loop_history_command_streams_the_same_table(tmp_path: Path) -> None:
+    from cablebend.conductor import load_conductor
+    from cablebend.io import table_text
+    from cablebend.tables import loop_tables
+
+    values = [0.01, 0.02, -0.015, 0.005]
+    path = tmp_path / "h.txt"
+    path.write_text("\n".join(map(str, values)) + "\n", encoding="utf-8")
+    result = CliRunner().invoke(app, ["loop", "cardinal", "--tension", "0.26", "--history", str(path), "-q"])
+    assert result.exit_code == 0, result.stderr
+    from cablebend.cases import build_cases
+
+    cable = load_conductor("cardinal").to_cable()
+    cases = build_cases(["tc"], [(0.26 * cable.rated_tensile_strength, 0.26)], [cable.friction_coefficient])
+    whole, _ = loop_tables(cable, cases, ModelOptions(), None, history=np.array(values))
+    assert result.stdout == table_text(whole)
+
+
 @pytest.mark.parametrize("args", [["conductors"], ["--version"], ["--help"]])
 def test_light_commands_do_not_import_numpy(args: list[str]) -> None:
     """Issue 10: listing, --help and --version start without numpy."""
