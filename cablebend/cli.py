@@ -666,6 +666,20 @@ def loop(
         import numpy as np
 
         _check_plot(plot)
+        from cablebend.formats import MAX_TABLE_ROWS
+
+        if path_values is not None:
+            steps = len(path_values) + 1
+        else:
+            from cablebend.hysteresis import cycle_path
+
+            steps = cycle_path(np.array([amplitude]), np.array([mean]), cycles, points_per_cycle).kappa.shape[0]
+        rows = len(cases) * steps
+        if fmt == "table" and rows > MAX_TABLE_ROWS:  # before any work (the renderer would refuse after it)
+            raise InputError(
+                f"--format table: {rows} rows, more than the {MAX_TABLE_ROWS} a terminal table shows; "
+                "use --format csv or json"
+            )
         if path_values is not None and plot is None:  # block by block: memory bounded whatever the history
             from cablebend.io import table_chunks
             from cablebend.tables import loop_history_blocks

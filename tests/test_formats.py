@@ -78,6 +78,16 @@ def test_bad_format_and_too_long_table_are_exit_2_before_any_work(tmp_path: Path
     code, out, err = run("ei", "cardinal", "--points", "100000", "--format", "table", "-o", str(target))
     assert code == 2 and "more than the 10000" in err and "--format csv or json" in err
     assert not target.exists()
+    # loop: a history or cycles too long for a terminal table are refused before the run (the
+    # 12 101-step TC cycle path and a 30 000-step history would take minutes; the refusal is
+    # immediate, and names the exact row count)
+    code, out, err = run("loop", "cardinal", "--amplitude", "0.01", "--cycles", "30", "--points-per-cycle", "400",
+                         "--format", "table")  # fmt: skip
+    assert code == 2 and "12101 rows" in err
+    history = tmp_path / "h.txt"
+    history.write_text("\n".join(["0.01", "-0.01"] * 15000) + "\n", encoding="utf-8")
+    code, out, err = run("loop", "cardinal", "--history", str(history), "--format", "table")
+    assert code == 2 and "30001 rows" in err and out == ""
 
 
 def test_secondary_tables_take_the_format_too(tmp_path: Path) -> None:
