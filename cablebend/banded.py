@@ -44,12 +44,16 @@ def cholesky(ab: FloatArray) -> FloatArray:
     if ab.shape[0] != KD + 1:
         raise ValueError(f"band of {ab.shape[0]} rows, expected {KD + 1}")
     n = ab.shape[1]
+    if n == 0:
+        return np.zeros((KD + 1, 0))
     if n > SMALL_DOFS:
         from scipy.linalg import cholesky_banded
 
         factor = np.array(cholesky_banded(ab, lower=False, check_finite=False), dtype=np.float64)
         for j in range(KD):  # the unused corner, which LAPACK leaves as it was
             factor[: KD - j, j] = 0.0
+        if not np.all(np.isfinite(factor)):  # LAPACK lets NaN and inf through: as the Python path
+            raise np.linalg.LinAlgError("the matrix is not finite")
         return factor
     # Three decoupled identity columns before and after make every column interior (no
     # boundary cases): they factor to themselves and couple to nothing.
@@ -74,7 +78,9 @@ def cholesky(ab: FloatArray) -> FloatArray:
 
 
 def solve(factor: FloatArray, rhs: FloatArray) -> FloatArray:
-    """x with U^T U x = rhs for the factor of ``cholesky`` (forward, then back substitution) [-]."""
+    """x with U^T U x = rhs for the factor of ``cholesky`` (forward, then back substitution) [-].
+
+    ``rhs`` is one vector (n,), the beam's residual."""
     n = factor.shape[1]
     if n > SMALL_DOFS:
         from scipy.linalg import cho_solve_banded

@@ -978,7 +978,18 @@ def stress(
         warn_admissibility(desc, cases, options)
         from cablebend.stress import amplitude_at_limit, sbl_family, sbl_stress
 
-        family = sbl_family(desc.aluminium_layers()) if limit == "sbl" else ""
+        family = ""
+        if limit == "sbl":
+            from cablebend.checks import KNOWN_MATERIALS
+
+            for number, lay in enumerate(desc.layers, start=1):
+                if lay.material.lower() not in KNOWN_MATERIALS:
+                    known = ", ".join(KNOWN_MATERIALS)
+                    raise InputError(
+                        f"--limit sbl: layers[{number}].material = {lay.material!r} is not a known material, so the "
+                        f"aluminium layers that select the Safe Border Line are unknown (known: {known})"
+                    )
+            family = sbl_family(desc.aluminium_layers())
         allowed = sbl_stress(cycles_to_failure, family) if limit == "sbl" else None
         bar = _Progress(quiet, f"stress {desc.name}")
         try:

@@ -95,18 +95,21 @@ def solve_branch(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray
         c: Relief at gross slip per unit capacity (>= 0), broadcastable to tau [-].
     """
     tau = np.asarray(tau, dtype=np.float64)
+    shape = tau.shape
+    tau = np.atleast_1d(tau)  # 0-d: the masked steps need an array
     c = np.broadcast_to(np.asarray(c, dtype=np.float64), tau.shape)
     tau = np.clip(tau, 0.0, 1.0 + c)
     low = tau <= _X_SWITCH + c * (1.0 - _X_SWITCH ** (2.0 / 3.0))
     if low.all():
-        return _solve_low(tau, c)
-    x = np.empty_like(tau)
-    slope = np.empty_like(tau)
-    if low.any():
-        x[low], slope[low] = _solve_low(tau[low], c[low])
-    high = ~low
-    x[high], slope[high] = _solve_high(tau[high], c[high])
-    return x, slope
+        x, slope = _solve_low(tau, c)
+    else:
+        x = np.empty_like(tau)
+        slope = np.empty_like(tau)
+        if low.any():
+            x[low], slope[low] = _solve_low(tau[low], c[low])
+        high = ~low
+        x[high], slope[high] = _solve_high(tau[high], c[high])
+    return x.reshape(shape), slope.reshape(shape)
 
 
 def _solve_low(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:

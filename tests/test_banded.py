@@ -55,11 +55,19 @@ def test_indefinite_and_non_finite_matrices_raise(n: int) -> None:
     bad[3, 4] = -1.0  # a negative diagonal entry: not positive definite
     with pytest.raises(np.linalg.LinAlgError):
         banded.cholesky(bad)
-    if n <= banded.SMALL_DOFS:  # scipy's path without check_finite does not promise this
+    for where in ((3, 2), (2, 4)):  # a NaN on and off the diagonal, both paths
         bad = ab.copy()
-        bad[3, 2] = np.nan
+        bad[where] = np.nan
         with pytest.raises(np.linalg.LinAlgError):
             banded.cholesky(bad)
+    bad = ab.copy()
+    bad[3, 1] = np.inf
+    with pytest.raises(np.linalg.LinAlgError):
+        banded.cholesky(bad)
+
+
+def test_empty_matrix_has_an_empty_factor() -> None:
+    assert banded.cholesky(np.zeros((4, 0))).shape == (4, 0)
 
 
 def test_a_small_beam_does_not_import_scipy() -> None:

@@ -116,6 +116,22 @@ def test_safe_border_line_single_layer_constants_and_family() -> None:
     assert result.exit_code == 2 and "aluminium" in result.stderr and "Traceback" not in result.stderr
 
 
+def test_safe_border_line_refuses_unknown_material_names(tmp_path: object) -> None:
+    """A material name cablebend does not know (an IEC code such as AL1) is not guessed at: the
+    line would otherwise be chosen from a wrong layer count (single-layer is 63 % higher)."""
+    from pathlib import Path
+
+    from cablebend.conductor import conductor_file
+
+    text = conductor_file("cardinal").read_text(encoding="utf-8").replace('material = "aluminium"', 'material = "AL1"')
+    target = Path(str(tmp_path)) / "renamed.toml"
+    target.write_text(text, encoding="utf-8")
+    result = CliRunner().invoke(app, ["stress", str(target), "--yb", "0.1mm", "--limit", "sbl", "--model", "sts"])
+    assert result.exit_code == 2
+    assert "material = 'AL1' is not a known material" in result.stderr
+    assert "Traceback" not in result.stderr and result.stdout == ""
+
+
 def test_amplitude_at_limit_interpolates() -> None:
     import numpy as np
 
