@@ -488,13 +488,19 @@ def loop_history_blocks(
             )
             start += rows
             if start == kappa.shape[0]:
-                stick = getattr(part.state, "full_stick", None)
-                if case.model == "sts" and stick is not None and bool(stick.all()):
-                    table.notes.append(
-                        f"sts at {case.tension:g} N, mu = {case.mu:g}: the section never left full stick and ran "
-                        "the closed-form EI_max law"
-                    )
+                table.notes.extend(_full_stick_notes(case, part.state))
             yield table
+
+
+def _full_stick_notes(case: Case, state: object) -> list[str]:
+    """The note for a StS section that never left full stick (it ran the closed-form law)."""
+    stick = getattr(state, "full_stick", None)
+    if case.model == "sts" and stick is not None and bool(stick.all()):
+        return [
+            f"sts at {case.tension:g} N, mu = {case.mu:g}: the section never left full stick and ran the "
+            "closed-form EI_max law"
+        ]
+    return []
 
 
 def loop_tables(
@@ -517,14 +523,12 @@ def loop_tables(
 
     table = Table(LOOP_COLUMNS)
     energy = Table(ENERGY_COLUMNS)
-    if history is not None:
-        kappa = np.concatenate([[0.0], np.asarray(history, dtype=np.float64)])[:, None]
-        cycle = np.zeros(kappa.shape[0], dtype=int)
-        closed: tuple[tuple[int, int], ...] = ()
-    else:
-        assert amplitude is not None
-        path = cycle_path(np.array([amplitude]), np.array([mean]), cycles, points_per_cycle)
-        kappa, cycle, closed = path.kappa, path.cycle, path.closed
+    if history is not None:  # one history runner: the streamed blocks, stacked
+        blocks = list(loop_history_blocks(cable, cases, options, history, progress))
+        return (stack(blocks) if blocks else table), energy
+    assert amplitude is not None
+    path = cycle_path(np.array([amplitude]), np.array([mean]), cycles, points_per_cycle)
+    kappa, cycle, closed = path.kappa, path.cycle, path.closed
     steps = np.arange(kappa.shape[0])
     for number, case in enumerate(cases):
         if progress is not None:
@@ -532,12 +536,7 @@ def loop_tables(
         result = run_history(_hysteresis(cable, case, options), kappa)
         _finite(result.moment, case, "moment")
         _finite(result.tangent, case, "tangent")
-        stick = getattr(result.state, "full_stick", None)
-        if case.model == "sts" and stick is not None and bool(stick.all()):
-            table.notes.append(
-                f"sts at {case.tension:g} N, mu = {case.mu:g}: the section never left full stick and ran the "
-                "closed-form EI_max law"
-            )
+        table.notes.extend(_full_stick_notes(case, result.state))
         table.extend(
             **_keys(case, cable, options),
             cycle=cycle,
