@@ -28,14 +28,20 @@ from cablebend.hysteresis import HysteresisLaw
 from cablebend.section import SectionLaw
 
 
-def algebra() -> None:
-    print("elements | dense [ms] | banded [ms] | ratio | max |x_dense - x_band| / |x|")
+def system(elements: int) -> tuple[Beam, np.ndarray, np.ndarray]:
+    """A Cardinal beam at 26 % RTS with a tangent spread over [EI_min, EI_max] and a random
+    right-hand side: the linear system of one Newton iteration."""
     cable = load_conductor("cardinal").to_cable()
     tension = 0.26 * cable.rated_tensile_strength
+    beam = Beam(ConstantSection(1800.0), tension, make_mesh(1.0, elements, math.sqrt(28.3 / tension)))
+    tangent = np.linspace(30.0, 1800.0, beam.weights.size)
+    return beam, tangent, np.random.default_rng(0).standard_normal(beam.free.size)
+
+
+def algebra() -> None:
+    print("elements | dense [ms] | banded [ms] | ratio | max |x_dense - x_band| / |x|")
     for elements in (80, 160, 320, 1000):
-        beam = Beam(ConstantSection(1800.0), tension, make_mesh(1.0, elements, math.sqrt(28.3 / tension)))
-        tangent = np.linspace(30.0, 1800.0, beam.weights.size)
-        rhs = np.random.default_rng(0).standard_normal(beam.free.size)
+        beam, tangent, rhs = system(elements)
 
         def dense(beam: Beam = beam, tangent: np.ndarray = tangent, rhs: np.ndarray = rhs) -> np.ndarray:
             k = beam.dense_stiffness(tangent)
@@ -65,12 +71,9 @@ def small() -> None:
     from cablebend import banded
 
     print("\nelements | unknowns | Python factor+solve [us] | LAPACK (scipy) [us] | agree to")
-    cable = load_conductor("cardinal").to_cable()
-    tension = 0.26 * cable.rated_tensile_strength
     for elements in (10, 20, 40, 64):
-        beam = Beam(ConstantSection(1800.0), tension, make_mesh(1.0, elements, math.sqrt(28.3 / tension)))
-        band = beam.band_stiffness(np.linspace(30.0, 1800.0, beam.weights.size))
-        rhs = np.random.default_rng(0).standard_normal(beam.free.size)
+        beam, tangent, rhs = system(elements)
+        band = beam.band_stiffness(tangent)
         times: dict[str, list[float]] = {"python": [], "lapack": []}
         for _ in range(7):
             start = time.perf_counter()

@@ -45,3 +45,14 @@ def wire_loop_work(law: object, amplitude: float, points: int) -> object:
     a, b = path.closed[-1]
     dk = np.diff(path.kappa[a : b + 1, 0])[:, None]
     return np.sum(0.5 * (delta[a + 1 : b + 1] + delta[a:b]) * dk, axis=0) * law.lever  # type: ignore[attr-defined]
+
+
+def imports_module(code: str, module: str) -> bool:
+    """Run ``code`` in a fresh interpreter and tell whether ``module`` was imported by then
+    (start-up budget tests: which heavy modules a command or a run pulls in)."""
+    import subprocess
+    import sys
+
+    probe = f"{code}\nimport sys\nprint({module!r} in sys.modules)\n"
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    return out.stdout.strip().splitlines()[-1] == "True"

@@ -71,13 +71,11 @@ def test_empty_matrix_has_an_empty_factor() -> None:
 
 
 def test_a_small_beam_does_not_import_scipy() -> None:
-    """The default beam (20 elements, 42 unknowns) runs without scipy.linalg (its import costs
+    """The default beam (20 elements, 40 unknowns) runs without scipy.linalg (its import costs
     more than a default TC cycle's algebra)."""
-    import subprocess
-    import sys
+    from support import imports_module
 
     code = (
-        "import sys\n"
         "from cablebend.conductor import load_conductor\n"
         "from cablebend.section import SectionLaw\n"
         "from cablebend.hysteresis import HysteresisLaw\n"
@@ -87,7 +85,5 @@ def test_a_small_beam_does_not_import_scipy() -> None:
         "law = SectionLaw(cable, 0.26 * cable.rated_tensile_strength, 0.5, 'sts')\n"
         "beam = Beam(HysteresisLaw(law), law.tension, make_mesh(1.0, 20, 0.02))\n"
         "beam.run(np.linspace(0.0, 300.0, 5))\n"
-        "print('scipy.linalg' in sys.modules)\n"
     )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "False"
+    assert not imports_module(code, "scipy.linalg")

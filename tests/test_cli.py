@@ -675,8 +675,7 @@ def test_loop_history_command_streams_the_same_table(tmp_path: Path) -> None:
 @pytest.mark.parametrize("args", [["conductors"], ["--version"], ["--help"]])
 def test_light_commands_do_not_import_numpy(args: list[str]) -> None:
     """Issue 10: listing, --help and --version start without numpy."""
-    import subprocess
-    import sys
+    from support import imports_module
 
     code = (
         "import sys, runpy, contextlib, io\n"
@@ -684,7 +683,5 @@ def test_light_commands_do_not_import_numpy(args: list[str]) -> None:
         "with contextlib.redirect_stdout(io.StringIO()):\n"
         "    try:\n        runpy.run_module('cablebend', run_name='__main__')\n"
         "    except SystemExit:\n        pass\n"
-        "print('numpy' in sys.modules)\n"
     )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "False"
+    assert not imports_module(code, "numpy")
