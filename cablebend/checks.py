@@ -49,6 +49,9 @@ KNOWN_MATERIALS: dict[str, tuple[float, float]] = {
     "aluminum-clad-steel": (130.0, 170.0),
     "copper": (100.0, 135.0),
 }
+#: The known materials of aluminium and aluminium-alloy wires (the layers that select the Safe
+#: Border Line, Conductor.aluminium_layers).
+ALUMINIUM_MATERIALS = frozenset({"aluminium", "aluminum", "aluminium-alloy", "aluminum-alloy"})
 UNKNOWN_MODULUS_GPA = (40.0, 250.0)
 POISSON_RANGE = (0.25, 0.36)
 DIAMETER_RANGE_MM = (0.5, 8.0)

@@ -141,10 +141,6 @@ def _count(n: int) -> int:
     return n
 
 
-#: Material names of aluminium and aluminium-alloy wires (cablebend.checks.KNOWN_MATERIALS).
-ALUMINIUM_MATERIALS = frozenset({"aluminium", "aluminum", "aluminium-alloy", "aluminum-alloy"})
-
-
 class Conductor(BaseModel):
     """A conductor description as written in a TOML file (units in the key names)."""
 
@@ -228,9 +224,12 @@ class Conductor(BaseModel):
 
     def aluminium_layers(self) -> int:
         """Helical layers of aluminium or aluminium-alloy wires (the layer count that selects
-        the Safe Border Line, cablebend.stress), by the material names of ALUMINIUM_MATERIALS
+        the Safe Border Line, cablebend.stress), by the material names of
+        cablebend.checks.ALUMINIUM_MATERIALS
         [-]. Callers that rely on it check first that every material name is a known one
         (an unknown name such as 'AL1' is not guessed at)."""
+        from cablebend.checks import ALUMINIUM_MATERIALS
+
         return sum(1 for lay in self.layers if lay.material.lower() in ALUMINIUM_MATERIALS)
 
     def construction(self) -> str:
