@@ -342,6 +342,36 @@ class Beam:
             secant = np.where(np.abs(dk) > 0.0, (update.moment - moment_c) / dk, floor)
         return np.where(update.tangent >= floor, update.tangent, np.maximum(secant, floor))
 
+    def _at_roundoff(
+        self, du: FloatArray, u: FloatArray, norm: float, scale: float, update: Any, ext: FloatArray
+    ) -> bool:
+        """Round-off floor: a correction at round-off level of u, with a residual already small
+        (ROUNDOFF_RTOL of the load, or at the force sums' own round-off floor on fine meshes), is
+        converged (stiff clamp rows)."""
+        if np.max(np.abs(du)) > CORRECTION_RTOL * max(float(np.max(np.abs(u))), 1e-300):
+            return False
+        return norm <= ROUNDOFF_RTOL * scale or norm <= self._roundoff_floor(update.moment, update.tangent, u, ext)
+
+    def _tangent_factor(
+        self, update: Any, kappa_c: FloatArray, moment_c: FloatArray, u: FloatArray
+    ) -> FloatArray | None:
+        """Cholesky factor of the consistent tangent stiffness while the system stays positive
+        definite (quadratic convergence; the banded Cholesky is the definiteness test), else of
+        the bounded tangent (only the TC paper reading's slip windows need it); None when
+        neither factors or the stiffness is not finite (an input far outside the model)."""
+        band = self.band_stiffness(update.tangent)
+        if not np.all(np.isfinite(band)):
+            return None
+        try:
+            return banded.cholesky(band)
+        except np.linalg.LinAlgError:
+            self.fallbacks["bounded_tangent"] += 1
+            bounded = self._bounded_tangent(update, kappa_c, moment_c, self.curvatures(u))
+            try:
+                return banded.cholesky(self.band_stiffness(bounded))
+            except np.linalg.LinAlgError:
+                return None
+
     # ------------------------------------------------------------------ solution
     def _solve_increment(
         self, u: FloatArray, state: Any, moment_c: FloatArray, force: float, scale: float, start: Any
@@ -376,34 +406,11 @@ class Beam:
         for iteration in range(1, (FIXED_ITERATIONS if fixed else MAX_ITERATIONS) + 1):
             if norm <= RESIDUAL_RTOL * scale:
                 return trial_u, update.state, update.moment, iteration - 1, update
-            if fixed:
-                factor = self._fixed_factor()
-            else:
-                # The consistent tangent while the system stays positive definite (quadratic
-                # convergence; the banded Cholesky is the definiteness test); the bounded
-                # tangent where it would not (only the TC paper reading's slip windows).
-                band = self.band_stiffness(update.tangent)
-                if not np.all(np.isfinite(band)):
-                    break  # a non-finite stiffness (an input far outside the model): not converged
-                try:
-                    factor = banded.cholesky(band)
-                except np.linalg.LinAlgError:
-                    self.fallbacks["bounded_tangent"] += 1
-                    kappa = self.curvatures(trial_u)
-                    bounded = self._bounded_tangent(update, kappa_c, moment_c, kappa)
-                    try:
-                        factor = banded.cholesky(self.band_stiffness(bounded))
-                    except np.linalg.LinAlgError:
-                        break
+            factor = self._fixed_factor() if fixed else self._tangent_factor(update, kappa_c, moment_c, trial_u)
+            if factor is None:
+                break
             du = banded.solve(factor, -r)
-            # Round-off floor: a correction at round-off level of u, with a residual already
-            # small (ROUNDOFF_RTOL of the load, or at the force sums' own round-off floor on fine
-            # meshes), is converged (stiff clamp rows).
-            at_roundoff = np.max(np.abs(du)) <= CORRECTION_RTOL * max(float(np.max(np.abs(trial_u))), 1e-300)
-            if at_roundoff and (
-                norm <= ROUNDOFF_RTOL * scale
-                or norm <= self._roundoff_floor(update.moment, update.tangent, trial_u, ext)
-            ):
+            if self._at_roundoff(du, trial_u, norm, scale, update, ext):
                 return trial_u, update.state, update.moment, iteration - 1, update
             step = 1.0
             for _ in range(6):  # backtracking only when the full step makes the residual explode
@@ -431,41 +438,135 @@ class Beam:
             AnalysisError: when an increment does not converge after MAX_BISECTIONS halvings.
         """
         forces = np.asarray(forces, dtype=np.float64)
+        scale = max(float(np.max(np.abs(forces))), 1e-12) if forces.size else 1.0
+
+        def solve(u: FloatArray, state: Any, moment_c: FloatArray, _: float, target: float,
+                  start: Any) -> tuple[FloatArray, Any, FloatArray, int, Any, float]:  # fmt: skip
+            out = self._solve_increment(u, state, moment_c, target, scale, start)
+            return (*out, target)
+
+        return self._follow(forces, solve, "force", "N", progress)
+
+    def run_displacement(
+        self, targets: FloatArray, dof: int, scale: float, progress: Callable[[int], None] | None = None
+    ) -> BeamResult:
+        """Follow a monotone loading in displacement control: at each step the load F at L is
+        solved so that the transverse deflection of node ``dof // 2`` reaches ``targets`` [m].
+
+        Newton on the pair (u, F) with the constraint u[dof] = target (Batoz & Dhatt 1979,
+        "Incremental displacement algorithms for nonlinear problems", Int. J. Numer. Meth.
+        Engng 14: two solves with one factor per iteration, K du_r = -r and K du_F = e_L, then
+        du = du_r + dF du_F with dF set by the constraint). The constraint is linear, so it
+        holds after every full step; convergence is the residual, as in load control.
+
+        Args:
+            targets: Deflections at the controlled dof, one per step, from 0 and increasing [m].
+            dof: The controlled dof (an even index: a deflection w, not a slope) [-].
+            scale: Force scale of the convergence test: residual <= RESIDUAL_RTOL x scale (the
+                largest force of the loading, or a bound on it) [N].
+            progress: Called with the number of completed steps.
+
+        Raises:
+            AnalysisError: when a step does not converge after MAX_BISECTIONS halvings.
+        """
+        targets = np.asarray(targets, dtype=np.float64)
+        column = int(np.searchsorted(self.free, dof))
+        if dof % 2 or column >= self.free.size or self.free[column] != dof:
+            raise ValueError(f"dof {dof} is not a free deflection dof")
+        unit = np.zeros(self.free.size)
+        unit[int(np.searchsorted(self.free, self.load_dof))] = 1.0
+
+        def solve(u: FloatArray, state: Any, moment_c: FloatArray, force: float, target: float,
+                  start: Any) -> tuple[FloatArray, Any, FloatArray, int, Any, float]:  # fmt: skip
+            return self._iterate_displacement(u, state, moment_c, force, target, dof, column, unit, scale, start)
+
+        return self._follow(targets, solve, "deflection", "m", progress)
+
+    def _iterate_displacement(
+        self, u: FloatArray, state: Any, moment_c: FloatArray, force: float, target: float, dof: int, column: int,
+        unit: FloatArray, scale: float, start: Any,
+    ) -> tuple[FloatArray, Any, FloatArray, int, Any, float]:  # fmt: skip
+        """Newton iterations of ``run_displacement`` from the committed (u, state, force) to
+        u[dof] = target; returns u, state, moments, iterations, the last update and F."""
+        kappa_c = self.curvatures(u)
+        trial_u = u.copy()
+        update = start if start is not None else self.section.update(state, kappa_c)
+        ext = np.zeros(2 * self.nodes)
+        free = self.free
+        for iteration in range(1, MAX_ITERATIONS + 1):
+            ext[self.load_dof] = force
+            r = self._residual(update.moment, trial_u, ext)
+            gap = target - trial_u[dof]
+            norm = float(np.linalg.norm(r))
+            if norm <= RESIDUAL_RTOL * scale and abs(gap) <= CORRECTION_RTOL * max(abs(target), 1e-300):
+                return trial_u, update.state, update.moment, iteration - 1, update, force
+            factor = self._tangent_factor(update, kappa_c, moment_c, trial_u)
+            if factor is None:
+                break
+            du_r = banded.solve(factor, -r)
+            du_f = banded.solve(factor, unit)
+            if not du_f[column] > 0.0:  # the load no longer moves the point forward: not this method's case
+                break
+            d_force = (gap - du_r[column]) / du_f[column]
+            du = du_r + d_force * du_f
+            if self._at_roundoff(du, trial_u, norm, scale, update, ext):
+                return trial_u, update.state, update.moment, iteration - 1, update, force
+            trial_u = trial_u.copy()
+            trial_u[free] += du
+            force += d_force
+            if not (np.all(np.isfinite(trial_u)) and math.isfinite(force)):
+                break
+            update = self.section.update(state, self.curvatures(trial_u))
+        raise _NoConvergenceError
+
+    def _follow(
+        self,
+        levels: FloatArray,
+        solve: Callable[..., tuple[FloatArray, Any, FloatArray, int, Any, float]],
+        what: str,
+        unit: str,
+        progress: Callable[[int], None] | None,
+    ) -> BeamResult:
+        """The incremental driver of ``run`` and ``run_displacement``: from the unloaded beam
+        through the control ``levels`` (forces or deflections), bisecting an increment that does
+        not converge, committing section states only at converged increments."""
         n_sec = self.weights.size
         state = self.section.initial_state(n_sec)
         u = np.zeros(2 * self.nodes)
-        scale = max(float(np.max(np.abs(forces))), 1e-12)
-        steps = forces.size
+        steps = levels.size
         kappa_out = np.zeros((steps, n_sec))
         moment_out = np.zeros((steps, n_sec))
         w_out = np.zeros((steps, self.nodes))
         t_out = np.zeros((steps, self.nodes))
+        force_out = np.zeros(steps)
         iterations = np.zeros(steps, dtype=int)
         clamp: list[FloatArray] = []
         previous = 0.0
         start = self.section.update(state, np.zeros(n_sec))
         moment_c = start.moment
-        for i, target in enumerate(forces):
-            pending = [(previous, target, 0)]
+        force = 0.0
+        for i, target in enumerate(levels):
+            pending = [(previous, float(target), 0)]
             total_iter = 0
             while pending:
-                f_from, f_to, depth = pending.pop(0)
+                level_from, level_to, depth = pending.pop(0)
                 try:
-                    u_new, state_new, m_new, it, update = self._solve_increment(u, state, moment_c, f_to, scale, start)
+                    u_new, state_new, m_new, it, update, force_new = solve(u, state, moment_c, force, level_to, start)
                 except _NoConvergenceError:
                     if depth >= MAX_BISECTIONS:
                         raise AnalysisError(
-                            f"no convergence at load step {i + 1} (force {f_from:g} -> {f_to:g} N) after "
+                            f"no convergence at load step {i + 1} ({what} {level_from:g} -> {level_to:g} {unit}) after "
                             f"{MAX_BISECTIONS} bisections; use more --steps, more --elements, or a smaller --force"
                         ) from None
-                    middle = 0.5 * (f_from + f_to)
-                    pending[0:0] = [(f_from, middle, depth + 1), (middle, f_to, depth + 1)]
+                    middle = 0.5 * (level_from + level_to)
+                    pending[0:0] = [(level_from, middle, depth + 1), (middle, level_to, depth + 1)]
                     continue
-                u, state, moment_c, start = u_new, state_new, m_new, update
+                u, state, moment_c, start, force = u_new, state_new, m_new, update, force_new
                 total_iter += it
-            previous = target
+            previous = float(target)
             kappa_out[i] = state.kappa
             moment_out[i] = moment_c
+            force_out[i] = force
             if getattr(state, "delta", None) is not None:
                 clamp.append(np.array(state.delta[0], dtype=np.float64))
             w_out[i] = u[0::2]
@@ -476,7 +577,7 @@ class Beam:
             if not (np.all(np.isfinite(moment_c)) and np.all(np.isfinite(u))):
                 raise AnalysisError(f"non-finite state at load step {i + 1}; use more --steps or a smaller --force")
         return BeamResult(
-            force=forces,
+            force=force_out,
             deflection=w_out[:, self.mesh.load_node].copy(),
             clamp_moment=moment_out[:, 0].copy(),
             clamp_curvature=kappa_out[:, 0].copy(),

@@ -38,6 +38,8 @@ import numpy as np
 from cablebend.errors import AnalysisError, InputError
 from cablebend.geometry import FloatArray
 
+IntArray = np.ndarray
+
 #: Measuring point of vibration recorders: 89 mm (3.5 in) from the last point of contact
 #: (IEEE Committee Report 1966, standardisation of conductor vibration measurements) [m].
 MEASURING_POINT = 0.089
@@ -216,11 +218,13 @@ def _clamp_stress(law: object, tension: float, x: float, yb: float, force: float
     )
 
 
-#: Load steps of the Masing sweep's single virgin loading, geometric in F between a lower and
-#: an upper bound of the forces the amplitudes need (docs/stress.md, "Masing sweep").
-MASING_STEPS = 24
-#: Force-correction passes of the Masing sweep (each one virgin loading through the forces).
-MAX_CORRECTIONS = 6
+#: Largest ratio of consecutive controlled deflections in the Masing sweep's virgin loading:
+#: amplitudes further apart get geometric intermediate steps (their results are not reported).
+#: A virgin loading does not depend on its steps, so this bounds only Newton's work per step.
+#: Measured (Cardinal 20 % RTS, TC, Y_b 0.1 / 1 / 5 mm): ratios 1.5 / 4 / unbounded take
+#: 12 / 6 / 4 steps, 0.29 / 0.20 / 0.12 s, the same stresses to 13 digits; 4 keeps a margin
+#: for Newton on other conductors at little cost (bisection is the fallback) [-].
+MASING_RATIO = 4.0
 
 
 def _clamp_beam(law: object, section: object, tension: float, x: float, elements: int) -> tuple[object, int]:
@@ -243,126 +247,78 @@ def _clamp_beam(law: object, section: object, tension: float, x: float, elements
     return Beam(section, tension, mesh), near  # type: ignore[arg-type]
 
 
-def _pchip_slopes(x: FloatArray, y: FloatArray) -> FloatArray:
-    """Node slopes of the monotone piecewise-cubic Hermite interpolant (Fritsch & Carlson 1980,
-    "Monotone piecewise cubic interpolation", SIAM J. Numer. Anal. 17: weighted harmonic mean
-    of the neighbouring secants, zero where they change sign; one-sided three-point ends)."""
-    h = np.diff(x)
-    delta = np.diff(y) / h
-    d = np.zeros_like(y)
-    w1, w2 = 2.0 * h[1:] + h[:-1], h[1:] + 2.0 * h[:-1]
-    same = delta[:-1] * delta[1:] > 0.0
-    with np.errstate(divide="ignore", invalid="ignore"):
-        d[1:-1] = np.where(same, (w1 + w2) / (w1 / delta[:-1] + w2 / delta[1:]), 0.0)
-    for end, (h0, h1, d0, d1) in ((0, (h[0], h[1], delta[0], delta[1])), (-1, (h[-1], h[-2], delta[-1], delta[-2]))):
-        slope = ((2.0 * h0 + h1) * d0 - h0 * d1) / (h0 + h1)
-        if np.sign(slope) != np.sign(d0):
-            slope = 0.0
-        elif np.sign(d0) != np.sign(d1) and abs(slope) > abs(3.0 * d0):
-            slope = 3.0 * d0
-        d[end] = slope
-    return d
-
-
-def _pchip(x: FloatArray, y: FloatArray, at: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """Value and derivative at ``at`` of the monotone cubic interpolant through (x, y), x
-    increasing (:func:`_pchip_slopes`; cubic Hermite basis) [-]."""
-    d = _pchip_slopes(x, y)
-    k = np.clip(np.searchsorted(x, at) - 1, 0, x.size - 2)
-    h = x[k + 1] - x[k]
-    t = (at - x[k]) / h
-    y0, y1, d0, d1 = y[k], y[k + 1], d[k] * h, d[k + 1] * h
-    value = (
-        (2 * t**3 - 3 * t**2 + 1) * y0 + (t**3 - 2 * t**2 + t) * d0 + (-2 * t**3 + 3 * t**2) * y1 + (t**3 - t**2) * d1
-    )
-    slope = (
-        (6 * t**2 - 6 * t) * y0 + (3 * t**2 - 4 * t + 1) * d0 + (-6 * t**2 + 6 * t) * y1 + (3 * t**2 - 2 * t) * d1
-    ) / h
-    return value, slope
-
-
 def _shape(x: float, p: float) -> float:
     """x - (1 - e^{-p x}) / p: w(x) = (F/T) times this for a constant-EI free-end beam [m]."""
     return x + math.expm1(-p * x) / p
 
 
 def clamp_sweep(law: object, section: object, tension: float, yb: FloatArray, x: float, elements: int,
-                outer_modulus: float, outer_diameter: float,
-                steps: int = MASING_STEPS) -> list[ClampStress]:  # fmt: skip
-    """Clamp stresses of every amplitude from virgin loadings of the symmetrised section (the
-    Masing sweep; ``section`` must be ``HysteresisLaw.symmetrised()`` or a constant EI).
+                outer_modulus: float, outer_diameter: float) -> list[ClampStress]:  # fmt: skip
+    """Clamp stresses of every amplitude from one virgin loading of the symmetrised section in
+    displacement control (the Masing sweep; ``section`` must be ``HysteresisLaw.symmetrised()``
+    or a constant EI).
 
     A beam of Masing sections (Jenkins / Iwan elements whose capacities are the mean of the two
     senses, ``HysteresisLaw.symmetrised``) under one load parameter is a Masing structure
     (Iwan 1966; the range rule): the stabilised cycle between -F and +F has, for every quantity
     - w(x), the clamp curvature, each wire's tension - the amplitude that the virgin loading
-    reaches at F, and a virgin loading does not depend on its load steps (no reversal). So:
+    reaches at F, and a virgin loading does not depend on its load steps (no reversal). So one
+    virgin loading in displacement control (``Beam.run_displacement``: the force solved with
+    w(x) = Y_b / 2 at every step, Batoz & Dhatt 1979) through the amplitudes in increasing
+    order gives every amplitude's force and stresses exactly: no interpolation, no force search.
+    Amplitudes more than MASING_RATIO apart (and the first, from rest) get geometric
+    intermediate steps, which only help Newton.
 
-    1. one virgin loading, ``steps`` forces geometric between bounds of the forces the
-       amplitudes need (the constant-EI_min and EI_max closed forms), gives w(F) at x;
-    2. the monotone cubic interpolant (Fritsch-Carlson) in (log w, log F) gives each amplitude's
-       force;
-    3. a virgin loading through exactly those forces (sorted) gives w and the stresses there,
-       exactly; the forces are corrected (secant with the slope of step 1) until w(x) = Y_b / 2
-       to DISPLACEMENT_RTOL, at most MAX_CORRECTIONS passes.
-
-    The stresses are those of the last pass at the converged forces: no interpolation error.
     Measured against the displacement-controlled cycles of :func:`clamp_stresses` (the
     reference, ``--method cycle``): docs/stress.md.
 
     Raises:
         InputError: a measuring point outside the span.
-        AnalysisError: a loading did not converge, w(x) does not grow with F, or the forces did
-            not converge.
+        AnalysisError: the loading did not converge, or its w(x) does not grow with F.
     """
     yb = np.asarray(yb, dtype=np.float64)
     beam, measure = _clamp_beam(law, section, tension, x, elements)
-    ei_min, ei_max = float(law.ei_min), float(law.ei_max)  # type: ignore[attr-defined]
+    ei_max = float(law.ei_max)  # type: ignore[attr-defined]
     targets = 0.5 * yb
-    # w(F) lies between the constant-EI_max and EI_min answers: bounds on the forces needed.
-    f_low = 0.5 * float(np.min(targets)) * tension / _shape(x, math.sqrt(tension / ei_min))
-    f_high = 1.05 * float(np.max(targets)) * tension / _shape(x, math.sqrt(tension / ei_max))
-    forces = np.geomspace(f_low, f_high, steps)
-    coarse = beam.run(forces)  # type: ignore[attr-defined]
-    w = coarse.nodal_w[:, measure]
-    if not (np.all(np.diff(w) > 0.0) and w[0] <= np.min(targets) and w[-1] >= np.max(targets)):
+    order = np.argsort(targets, kind="stable")
+    # The force scale of Newton's test: the largest amplitude's force is below that of the
+    # constant-EI_max beam (the stiffest), w(x) = (F / T) (x - (1 - e^{-px}) / p).
+    scale = float(np.max(targets)) * tension / _shape(x, math.sqrt(tension / ei_max))
+    levels, reported = _masing_levels(targets[order])
+    result = beam.run_displacement(levels, 2 * measure, scale)  # type: ignore[attr-defined]
+    force_levels = result.force
+    if not (np.all(np.diff(force_levels) >= 0.0) and force_levels[0] > 0.0):
         raise AnalysisError("the virgin loading's w(x) does not grow with F over the amplitudes; use --method cycle")
-    log_force, log_w = np.log(forces), np.log(w)
-
-    def slope(at: FloatArray) -> FloatArray:
-        return _pchip(log_force, log_w, at)[1]
-
-    force = np.exp(_pchip(log_w, log_force, np.log(targets))[0])
-    order = np.argsort(force, kind="stable")
-    previous: tuple[FloatArray, FloatArray] | None = None
-    for _ in range(MAX_CORRECTIONS):
-        result = beam.run(force[order])  # type: ignore[attr-defined]
-        reached = np.empty_like(force)
-        reached[order] = result.nodal_w[:, measure]
-        error = np.abs(reached - targets) / targets
-        if float(np.max(error)) <= DISPLACEMENT_RTOL:
-            break
-        # Secant in (log F, log w) per amplitude once two passes exist, else the coarse slope.
-        gradient = slope(np.log(force))
-        if previous is not None:
-            with np.errstate(divide="ignore", invalid="ignore"):
-                secant = (np.log(reached) - np.log(previous[1])) / (np.log(force) - np.log(previous[0]))
-            gradient = np.where(np.isfinite(secant) & (secant > 0.0), secant, gradient)
-        previous = (force, reached)
-        force = force * np.exp((np.log(targets) - np.log(reached)) / gradient)
-        order = np.argsort(force, kind="stable")
-    rank = np.empty_like(order)
-    rank[order] = np.arange(order.size)
-    kappa_amp = np.abs(result.clamp_curvature[rank])
+    rows = np.empty_like(order)
+    rows[order] = reported
+    force = force_levels[rows]
+    kappa_amp = np.abs(result.clamp_curvature[rows])
     axial = np.zeros_like(yb)
     if result.clamp_tensions is not None:
-        axial = np.max(np.abs(result.clamp_tensions[rank][:, _outer_wires(law)]), axis=1) / _area(outer_diameter)
+        axial = np.max(np.abs(result.clamp_tensions[rows][:, _outer_wires(law)]), axis=1) / _area(outer_diameter)
     secant = law.evaluate(kappa_amp).ei_secant  # type: ignore[attr-defined]
     stresses = zip(yb, force, kappa_amp, axial, secant, strict=True)
     return [
         _clamp_stress(law, tension, x, float(y), float(f), float(k), float(a), float(e), outer_modulus, outer_diameter)
         for y, f, k, a, e in stresses
     ]
+
+
+def _masing_levels(targets: FloatArray) -> tuple[FloatArray, IntArray]:
+    """Controlled deflections of the virgin loading through ``targets`` (> 0, increasing) with
+    geometric intermediate steps where consecutive ones are more than MASING_RATIO apart (the
+    first from targets[0] / MASING_RATIO^2); also the row of each target [m], [-]."""
+    levels: list[float] = []
+    reported: list[int] = []
+    previous = float(targets[0]) / MASING_RATIO**2
+    for target in targets:
+        t = float(target)
+        gaps = math.ceil(math.log(t / previous) / math.log(MASING_RATIO) - 1e-9) if t > previous else 0
+        levels.extend(previous * (t / previous) ** (k / gaps) for k in range(1, gaps))
+        levels.append(t)
+        reported.append(len(levels) - 1)
+        previous = t
+    return np.array(levels), np.array(reported)
 
 
 #: Checks of the stabilised cycle (as for ``deflect``): the last cycle ends where it started,

@@ -247,20 +247,56 @@ def test_symmetrised_law_keeps_the_cycle_range_and_refuses_the_paper_reading() -
         HysteresisLaw(SectionLaw(CABLE, TENSION, 0.5, "tc", PAPER_OPTIONS)).symmetrised()
 
 
-def test_monotone_cubic_interpolant_is_scipys_pchip() -> None:
-    """Independent value: scipy.interpolate.PchipInterpolator (Fritsch-Carlson)."""
-    from scipy.interpolate import PchipInterpolator
+#: Displacement control against load control on the same beam: both stop at a residual of
+#: 1e-7 of the load (beam.RESIDUAL_RTOL), which bounds the difference of their deflections at
+#: about that fraction; Newton's last quadratic step usually lands far below it (measured
+#: 4.6e-13 constant EI, 2.3e-11 TC).
+CONTROL_RTOL = 1e-7
 
-    from cablebend.stress import _pchip
 
-    rng = np.random.default_rng(7)
-    x = np.sort(rng.random(15)) * 4.0
-    for y in (np.cumsum(rng.random(15)), np.sin(3 * x)):
-        at = np.linspace(x[0], x[-1], 301)
-        value, slope = _pchip(x, y, at)
-        reference = PchipInterpolator(x, y)
-        np.testing.assert_allclose(value, reference(at), rtol=0, atol=1e-12)
-        np.testing.assert_allclose(slope, reference.derivative()(at), rtol=0, atol=1e-10)
+@pytest.mark.parametrize("model", ["ei", "tc"])
+def test_displacement_control_matches_load_control(model: str) -> None:
+    """Batoz & Dhatt 1979: the force that displacement control finds for w(x) = w*, fed back
+    to load control on the same beam and section, gives w* again (virgin loading, so the path
+    does not matter), and the constant-EI forces are the closed form's (linear beam)."""
+    from cablebend.stress import _clamp_beam
+
+    law = SectionLaw(CABLE, TENSION, 0.5, "sts" if model == "ei" else model)
+    section = ConstantSection(200.0) if model == "ei" else HysteresisLaw(law).symmetrised()
+    beam, measure = _clamp_beam(law, section, TENSION, 0.089, 40)
+    targets = np.array([0.05e-3, 0.15e-3, 0.4e-3])
+    controlled = beam.run_displacement(targets, 2 * measure, 100.0)
+    np.testing.assert_allclose(controlled.nodal_w[:, measure], targets, rtol=1e-12)
+    loaded = beam.run(controlled.force)
+    np.testing.assert_allclose(loaded.nodal_w[:, measure], targets, rtol=CONTROL_RTOL)
+    np.testing.assert_allclose(loaded.clamp_curvature, controlled.clamp_curvature, rtol=CONTROL_RTOL)
+    if model == "ei":  # linear: F / w* is one constant
+        ratio = controlled.force / targets
+        np.testing.assert_allclose(ratio, ratio[0], rtol=CONTROL_RTOL)
+    with pytest.raises(ValueError, match="not a free deflection"):
+        beam.run_displacement(targets, 1, 100.0)  # a slope dof
+
+
+#: Path independence of the virgin loading: the same amplitude reached through other steps
+#: agrees to Newton's tolerance, 1e-7 of the load (measured 1.2e-12, TC, Cardinal 20 % RTS).
+STEPS_RTOL = 1e-7
+
+
+def test_masing_sweep_does_not_depend_on_the_other_amplitudes() -> None:
+    """A virgin loading does not depend on its load steps (no reversal): an amplitude reached
+    alone (0 -> Y_b / 1.5 -> Y_b) and inside a sweep of 12 (given in decreasing order) gives
+    the same stresses, and the rows keep the order of the input."""
+    from cablebend.stress import clamp_sweep
+
+    tension = 0.2 * CABLE.rated_tensile_strength
+    law = SectionLaw(CABLE, tension, 0.5, "tc")
+    section = HysteresisLaw(law).symmetrised()
+    yb = np.geomspace(0.05e-3, 2e-3, 12)[::-1]
+    sweep = clamp_sweep(law, section, tension, yb, 0.089, 40, E, D)
+    assert [r.yb for r in sweep] == list(yb)
+    alone = clamp_sweep(law, section, tension, yb[5:6], 0.089, 40, E, D)[0]
+    for name in ("force", "clamp_curvature", "bending", "axial", "total"):
+        assert getattr(alone, name) == pytest.approx(getattr(sweep[5], name), rel=STEPS_RTOL), name
 
 
 def test_stress_method_column_and_paper_reading_falls_back_to_cycles() -> None:
