@@ -22,6 +22,7 @@ Run: OPENBLAS_NUM_THREADS=1 python benchmarks/bench_hysteresis.py
 
 from __future__ import annotations
 
+import statistics
 import time
 
 import numpy as np
@@ -61,11 +62,13 @@ def prepared(model: str, n: int) -> tuple[HysteresisLaw, SectionState, np.ndarra
     return law, state, 0.25 * peak
 
 
-def continued(model: str, n: int) -> tuple[HysteresisLaw, SectionState, np.ndarray]:
+def continued(model: str, n: int, group: bool = True) -> tuple[HysteresisLaw, SectionState, np.ndarray]:
     """Sections loaded to K_i and moving on in the same sense (no reversal: the common case of
-    a Newton iteration inside a load increment)."""
+    a Newton iteration inside a load increment). ``group=False``: one series element per wire
+    (the reference of HysteresisLaw's grouping)."""
     cable = load_conductor("cardinal").to_cable()
-    law = HysteresisLaw(SectionLaw(cable, 0.26 * cable.rated_tensile_strength, 0.5, model))  # type: ignore[arg-type]
+    section = SectionLaw(cable, 0.26 * cable.rated_tensile_strength, 0.5, model)  # type: ignore[arg-type]
+    law = HysteresisLaw(section, group=group)
     peak = np.geomspace(1e-4, 0.1, n)
     state = law.update(law.initial_state(n), peak).state
     return law, state, 1.05 * peak
@@ -131,12 +134,25 @@ def main() -> None:
     print(f"TC reversal update  = {fast / one_pass:.0f} passes of a fused expression over {SECTIONS} x {contacts} "
           f"({one_pass * 1e3:.2f} ms, {3 * a.nbytes / one_pass / 1e9:.1f} GB/s)")  # fmt: skip
     for n in (SECTIONS, BEAM_SECTIONS):
-        law_c, state_c, target_c = continued("tc", n)
-        cont = best_of(7, lambda law_c=law_c, state_c=state_c, target_c=target_c: law_c.update(state_c, target_c))
+        # Grouped elements (the default) and one element per wire, interleaved; each sample is
+        # the mean of a few updates; medians and ranges over the samples (a noisy machine).
+        laws = {group: continued("tc", n, group) for group in (True, False)}
+        samples: dict[bool, list[float]] = {True: [], False: []}
+        repeat = 3 if n == SECTIONS else 50
+        for _ in range(9):
+            for group, (law_c, state_c, target_c) in laws.items():
+                start = time.perf_counter()
+                for _ in range(repeat):
+                    law_c.update(state_c, target_c)
+                samples[group].append((time.perf_counter() - start) / repeat / n * 1e6)
         a, b, out = (np.random.default_rng(i).random((n, contacts)) for i in range(3))
         one_pass = best_of(7, lambda a=a, b=b, out=out: np.multiply(a, b, out=out))
-        print(f"TC continued motion, {n:5d} sections: {cont / n * 1e6:8.3f} us per section-update "
-              f"= {cont / one_pass:.0f} passes of a fused expression ({one_pass * 1e6:.1f} us each)")  # fmt: skip
+        grouped, single = (statistics.median(samples[g]) for g in (True, False))
+        print(f"TC continued motion, {n:5d} sections: {grouped:7.3f} us per section-update "
+              f"({min(samples[True]):.2f}-{max(samples[True]):.2f}) = {grouped * n * 1e-6 / one_pass:.0f} passes "
+              f"of a fused expression over {n} x {contacts} ({one_pass * 1e6:.1f} us each); "
+              f"{laws[True][0].s_stick.size} grouped elements; one element per wire {single:.3f} us "
+              f"({min(samples[False]):.2f}-{max(samples[False]):.2f}), {single / grouped:.2f}x")  # fmt: skip
 
 
 if __name__ == "__main__":

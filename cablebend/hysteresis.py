@@ -122,6 +122,14 @@ class SectionUpdate:
     state: SectionState
 
 
+def _evolve(state: SectionState, **changes: object) -> SectionState:
+    """``dataclasses.replace`` for the hot path: a copy of ``state`` with ``changes``, without
+    replace's per-field introspection (SectionState has no __post_init__ or validation)."""
+    new = object.__new__(SectionState)
+    new.__dict__.update(state.__dict__, **changes)
+    return new
+
+
 def _g(u: FloatArray) -> FloatArray:
     """Mindlin virgin shape 1 - (1 - u)^(2/3), u in [0, 1], without cancellation at small u [-]."""
     with np.errstate(divide="ignore"):
@@ -140,8 +148,11 @@ class HysteresisLaw:
         law: The monotonic section law whose wires and constants are reused.
     """
 
-    def __init__(self, law: SectionLaw) -> None:
+    def __init__(self, law: SectionLaw, group: bool = True) -> None:
         self.law = law
+        #: Compatible TC: run one series element per group of wires that share a history
+        #: (``_group_series``); False runs one per wire (the reference of tests and benchmarks).
+        self.group = group
         #: Compatible TC: the compliant wires are series wire–contact elements (series.py).
         self.series = law.model == "tc" and law.options.tc_reading == "compatible"
         wires, mirror = law.wires, law.mirror
@@ -152,6 +163,7 @@ class HysteresisLaw:
         compliant = wires.compliant if law.model == "tc" else np.zeros_like(wires.compliant)
         self.compliant = compliant
         self.plain = ~compliant
+        self._plain_cols = np.flatnonzero(self.plain)
         stick_abs = np.abs(wires.stick)
         with np.errstate(invalid="ignore"):
             up_first = np.where(stick_abs > 0.0, stick_abs * wires.onset, np.inf)
@@ -176,6 +188,7 @@ class HysteresisLaw:
         self.c_up = self.up[idx]
         self.c_down = self.down[idx]
         self.c_series = wires.series_c[idx]
+        self._group_series()
         self._plus = self._own_frozen(wires, idx)
         level_plus, level_minus = law.frozen_levels() if not self.series else (np.zeros(wires.onset.size),) * 2
         #: Own onsets of the monotonic law for kappa > 0 / kappa < 0 [1/m].
@@ -190,6 +203,39 @@ class HysteresisLaw:
         #: Search span for a branch's slip level [1/m].
         self._span = 2.0 * float(np.max(finite)) + 1.0
         self._minus = self._own_frozen(mirror, idx)
+
+    def _group_series(self) -> None:
+        """Series elements that share one history (compatible TC; no more model than a section
+        needs, issue 10).
+
+        The element of a wire is set by its stick stiffness S, its capacities (Lambda_up,
+        Lambda_down) and its c (series.py); in one section every wire sees t = S kappa. Two
+        wires with equal (S, Lambda_up, Lambda_down, c) therefore carry identical states
+        forever (the wires at phi and pi - phi of a layer: sin phi and every capacity term
+        agree), and a wire with (-S, Lambda_down, Lambda_up, c) carries the negated state, the
+        element being odd under (t, f, Lambda_up, Lambda_down) -> (-t, -f, Lambda_down,
+        Lambda_up) (series.step only ever compares d (t - t_r) and d (f - f_r) with the
+        capacity of the sense d; negation is exact in floating point). So one element runs per
+        group of the key (|S|, oriented capacities, c), rounded to 12 significant digits: the
+        members' keys differ by rounding of their angles (measured up to 9.7e-15 relative on the
+        shipped conductors), so results change by that order (tested against ``group=False``:
+        2.0e-14 of EI_max at most in the tangent). Cardinal: 54 compliant
+        wires, 28 groups (14 with symmetrised capacities).
+
+        Sets s_stick (|S| >= 0), s_up, s_down, s_c per group and, per compliant wire, s_of (its
+        group) and s_sign (sgn S, +1 for S = 0) [N m], [N], [N], [-], [-], [-].
+        """
+        sign = np.where(self.c_stick < 0.0, -1.0, 1.0)
+        key = np.stack([np.abs(self.c_stick), np.where(sign > 0.0, self.c_up, self.c_down),
+                        np.where(sign > 0.0, self.c_down, self.c_up), self.c_series], axis=1)  # fmt: skip
+        if self.group and key.size:
+            rounded = np.array([[float(f"{v:.12g}") for v in row] for row in key.tolist()])
+            _, first, of = np.unique(rounded, axis=0, return_index=True, return_inverse=True)
+        else:
+            first, of = np.arange(key.shape[0]), np.arange(key.shape[0])
+        self.s_of = np.asarray(of).ravel()
+        self.s_sign = sign
+        self.s_stick, self.s_up, self.s_down, self.s_c = (np.ascontiguousarray(key[first, i]) for i in range(4))
 
     @staticmethod
     def _own_frozen(wires: WireSet, idx: IntArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
@@ -227,6 +273,7 @@ class HysteresisLaw:
         twin.down = mean
         twin.c_up = mean[self.idx]
         twin.c_down = mean[self.idx]
+        twin._group_series()
         stick_abs = np.abs(self.stick)
         with np.errstate(divide="ignore", invalid="ignore"):
             reach = np.where(stick_abs > 0.0, mean / stick_abs, np.inf)
@@ -243,7 +290,7 @@ class HysteresisLaw:
             slip=np.zeros((n, c), dtype=np.int64), direction=np.zeros(n, dtype=np.int64),
             stack_y=np.zeros((n, c, STACK_DEPTH)), stack_h=np.zeros((n, c, STACK_DEPTH)),
             depth=np.zeros((n, c), dtype=np.int64),
-            contacts=series.rest_state(n, c, SERIES_STACK_DEPTH) if self.series else None,
+            contacts=series.rest_state(n, self.s_stick.size, SERIES_STACK_DEPTH) if self.series else None,
         )  # fmt: skip
 
     # ------------------------------------------------------------------ pressure
@@ -424,6 +471,8 @@ class HysteresisLaw:
 
         if self.idx.size == 0:
             return self._update_sts(state, k1, dk, direction)
+        if self.series:
+            return self._update_with_series(state, k1, dk, sense, moving, direction)
         # StS wires: elastic-perfectly-plastic return map (exact for any step).
         trial = state.delta + self.stick[None, :] * dk[:, None]
         delta = np.clip(trial, -self.down[None, :], self.up[None, :])
@@ -432,15 +481,9 @@ class HysteresisLaw:
         delta = np.where(self.plain[None, :], delta, state.delta)
         slope = np.where(self.plain[None, :], slope, 0.0)
 
-        new = state
-        if self.series:
-            d_c, s_c, new = self._update_series(state, k1, sense, moving)
-            delta[:, self.idx] = d_c
-            slope[:, self.idx] = s_c
-        elif self.idx.size:
-            d_c, s_c, new = self._update_contacts(state, k0, k1, sense, moving)
-            delta[:, self.idx] = d_c
-            slope[:, self.idx] = s_c
+        d_c, s_c, new = self._update_contacts(state, k0, k1, sense, moving)
+        delta[:, self.idx] = d_c
+        slope[:, self.idx] = s_c
         moment = self.ei_min * k1 + delta @ self.lever
         tangent = self.ei_min + slope @ self.lever
         final = replace(new, kappa=k1, delta=delta, direction=direction)
@@ -480,27 +523,54 @@ class HysteresisLaw:
         final = replace(state, kappa=k1, delta=delta, direction=direction, full_stick=linear)
         return SectionUpdate(moment, tangent, final)
 
+    def _update_with_series(
+        self, state: SectionState, k1: FloatArray, dk: FloatArray, sense: IntArray, moving: np.ndarray,
+        direction: IntArray,
+    ) -> SectionUpdate:  # fmt: skip
+        """Compatible TC update: the plain wires' elastic-perfectly-plastic return map on their
+        own columns, the compliant ones' series elements (``_update_series``); lean by
+        construction (issue 10: one pass per quantity, no whole-width selections)."""
+        n = k1.size
+        delta = np.empty((n, self.stick.size))
+        slope = np.empty((n, self.stick.size))
+        plain = self._plain_cols
+        if plain.size:
+            stick = self.stick[plain]
+            trial = state.delta[:, plain] + stick[None, :] * dk[:, None]
+            up, down = self.up[plain], self.down[plain]
+            delta[:, plain] = np.minimum(np.maximum(trial, -down), up)
+            slope[:, plain] = np.where((trial < up) & (trial > -down), stick, 0.0)
+        d_c, s_c, contacts = self._update_series(state, k1, sense, moving)
+        delta[:, self.idx] = d_c
+        slope[:, self.idx] = s_c
+        moment = self.ei_min * k1 + delta @ self.lever
+        tangent = self.ei_min + slope @ self.lever
+        final = _evolve(state, kappa=k1, delta=delta, direction=direction, contacts=contacts)
+        return SectionUpdate(moment, tangent, final)
+
     def _update_series(
         self, state: SectionState, k1: FloatArray, sense: IntArray, moving: np.ndarray
-    ) -> tuple[FloatArray, FloatArray, SectionState]:
-        """Compatible TC: series wire–contact elements (series.step); Delta T, slope, state.
+    ) -> tuple[FloatArray, FloatArray, series.ContactState]:
+        """Compatible TC: series wire–contact elements (series.step); Delta T, slope, contacts.
 
-        The imposed stick increment of contact j is t = S_j kappa, so its sense of motion is
-        sgn(S_j) times the section's. A section that does not move keeps its state and gets the
-        tangent of continued motion in its last sense.
+        One element per group of wires that share a history (``_group_series``): a group's
+        imposed stick increment is t = |S| kappa, so its sense of motion is the section's (0
+        for S = 0: inert); wire j of the group carries Delta T_j = sgn(S_j) f and
+        d(Delta T_j)/dkappa = S_j df/dt. A section that does not move keeps its state and gets
+        the tangent of continued motion in its last sense.
         """
         contacts = state.contacts
         assert contacts is not None
         last = np.where(state.direction != 0, state.direction, 1)
         d_kappa = np.where(moving, sense, last)
-        d = (np.sign(self.c_stick)[None, :] * d_kappa[:, None]).astype(np.int64)
-        t1 = np.where(moving[:, None], self.c_stick[None, :] * k1[:, None], contacts.t)
-        f, rate, trial = series.step(contacts, t1, d, self.c_up, self.c_down, self.c_series)
+        d = (self.s_stick > 0.0).astype(np.int64)[None, :] * d_kappa[:, None]
+        t1 = np.where(moving[:, None], self.s_stick[None, :] * k1[:, None], contacts.t)
+        f, rate, trial = series.step(contacts, t1, d, self.s_up, self.s_down, self.s_c)
         keep = ~moving[:, None]
         if keep.any():
             trial = series.keep_rows(keep, contacts, trial)
             f = trial.f
-        return f, rate * self.c_stick[None, :], replace(state, contacts=trial)
+        return f[:, self.s_of] * self.s_sign[None, :], rate[:, self.s_of] * self.c_stick[None, :], trial
 
     def _update_contacts(
         self, state: SectionState, k0: FloatArray, k1: FloatArray, sense: IntArray, moving: np.ndarray

@@ -97,8 +97,10 @@ def solve_branch(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray
     tau = np.asarray(tau, dtype=np.float64)
     shape = tau.shape
     tau = np.atleast_1d(tau)  # 0-d: the masked steps need an array
-    c = np.broadcast_to(np.asarray(c, dtype=np.float64), tau.shape)
-    tau = np.clip(tau, 0.0, 1.0 + c)
+    c = np.asarray(c, dtype=np.float64)
+    if c.shape != tau.shape:  # a full array: the masked steps index it like tau
+        c = c + np.zeros_like(tau)
+    tau = np.minimum(np.maximum(tau, 0.0), 1.0 + c)
     low = tau <= _X_SWITCH + c * (1.0 - _X_SWITCH ** (2.0 / 3.0))
     if low.all():
         x, slope = _solve_low(tau, c)
@@ -132,7 +134,7 @@ def _solve_low(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:
             break
         w[open_], change = newton(w[open_], tau[open_], a[open_], b[open_])
         open_[open_] = np.abs(change) > _LOW_QUADRATIC * w[open_]
-    w = np.clip(w, 0.0, 1.0 - _X_SWITCH ** (1.0 / 3.0))
+    w = np.minimum(np.maximum(w, 0.0), 1.0 - _X_SWITCH ** (1.0 / 3.0))
     z = 1.0 - w
     x = ((w - 3.0) * w + 3.0) * w
     return x, z / (z + (2.0 / 3.0) * c)
@@ -171,6 +173,9 @@ def tension_span(dt: FloatArray, cap: FloatArray, c: FloatArray) -> tuple[FloatA
     """
     cap = np.asarray(cap, dtype=np.float64)
     finite = np.isfinite(cap) & (cap > 0.0)
+    if finite.all():  # the common case: no selections
+        x, dx = solve_branch(dt / cap, c)
+        return np.asarray(cap * x, dtype=np.float64), dx
     safe = np.where(finite, cap, 1.0)
     x, dx = solve_branch(np.where(finite, dt / safe, 0.0), c)
     linear = 1.0 / (1.0 + (2.0 / 3.0) * np.asarray(c))
@@ -239,11 +244,19 @@ def rest_state(n: int, c: int, depth: int = 8) -> ContactState:
                         np.zeros((n, c, depth)), np.zeros((n, c, depth)), ints, zeros)  # fmt: skip
 
 
+_BASES: dict[tuple[int, int, int], IntArray] = {}
+
+
 def _take(stack: FloatArray, index: IntArray) -> FloatArray:
-    """stack[i, j, index[i, j]] (index clipped at 0), by flat indexing."""
-    n, m, depth = stack.shape
-    flat = np.arange(n * m).reshape(n, m) * depth + np.maximum(index, 0)
-    return np.asarray(stack.ravel()[flat], dtype=np.float64)
+    """stack[i, j, index[i, j]] (index clipped at 0), by flat indexing (the row offsets of each
+    stack shape computed once)."""
+    shape = stack.shape
+    base = _BASES.get(shape)
+    if base is None:
+        if len(_BASES) > 64:
+            _BASES.clear()
+        base = _BASES[shape] = np.arange(shape[0] * shape[1]).reshape(shape[0], shape[1]) * shape[2]
+    return np.asarray(stack.ravel()[base + np.maximum(index, 0)], dtype=np.float64)
 
 
 def outer_bound(

@@ -251,6 +251,41 @@ def test_nested_loops_close_and_results_do_not_depend_on_the_step() -> None:
     assert fine[4] == pytest.approx(fine[2], rel=ROUNDING_RTOL)
 
 
+#: Grouped series elements against one element per wire: the members of a group differ in
+#: their keys (S, capacities, c) by the rounding of their angles (measured up to 9.7e-15
+#: relative on the shipped conductors at 5-50 % RTS; the grouping compares 12 digits), so the
+#: laws differ by that order: measured 1.1e-15 of the peak wire tension, 4.3e-16 of the peak
+#: moment, 2.0e-14 of EI_max in the tangent. 1e-11 bounds what keys equal to 12 digits can
+#: give (1e-12 times the element's sensitivity) and is far below any physical effect.
+GROUPING_RTOL = 1e-11
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+@pytest.mark.parametrize("symmetrised", [False, True])
+def test_grouped_series_elements_equal_one_element_per_wire(name: str, symmetrised: bool) -> None:
+    """The wires at phi and pi - phi of a layer share one series-element history, and with
+    symmetrised capacities the mirror wires at -phi carry its negation (the element is odd,
+    HysteresisLaw._group_series): grouped and per-wire laws agree on the moment and the tangent
+    at every step of a cyclic history with nested reversals, and on every wire's final
+    tension, at two tensions."""
+    for fraction in (0.1, 0.3):
+        law = law_of(name, fraction, 0.5)
+        grouped, single = HysteresisLaw(law), HysteresisLaw(law, group=False)
+        if symmetrised:
+            grouped, single = grouped.symmetrised(), single.symmetrised()
+        assert grouped.s_stick.size < single.s_stick.size == law.wires.compliant.sum()
+        corners = [0.3, -0.2, 0.05, -0.1, 0.4, -0.4]
+        path = np.concatenate([[0.0], *[np.linspace(a, b, 13)[1:] for a, b in
+                                        zip([0.0, *corners[:-1]], corners, strict=True)]])  # fmt: skip
+        kappa = np.stack([path, 0.5 * path], axis=1)  # two sections
+        a, b = run_history(grouped, kappa), run_history(single, kappa)
+        assert a.state is not None and b.state is not None
+        scale = np.max(np.abs(b.state.delta))
+        assert np.max(np.abs(a.state.delta - b.state.delta)) <= GROUPING_RTOL * scale
+        np.testing.assert_allclose(a.moment, b.moment, rtol=0.0, atol=GROUPING_RTOL * np.max(np.abs(b.moment)))
+        np.testing.assert_allclose(a.tangent, b.tangent, rtol=0.0, atol=GROUPING_RTOL * law.ei_max)
+
+
 # ----------------------------------------------------------------- limits and sources
 def test_linear_range_equals_the_compatible_closed_form() -> None:
     """docs/model.md §6: EI(0) = EI_min + sum lever S / (1 + lambda k Delta phi), k Delta phi =
