@@ -445,7 +445,9 @@ class Beam:
             out = self._solve_increment(u, state, moment_c, target, scale, start)
             return (*out, target)
 
-        return self._follow(forces, solve, "force", "N", progress)
+        return self._follow(
+            forces, solve, ("force", "N", "use more --steps, more --elements, or a smaller --force"), progress
+        )
 
     def run_displacement(
         self, targets: FloatArray, dof: int, scale: float, progress: Callable[[int], None] | None = None
@@ -480,7 +482,8 @@ class Beam:
                   start: Any) -> tuple[FloatArray, Any, FloatArray, int, Any, float]:  # fmt: skip
             return self._iterate_displacement(u, state, moment_c, force, target, dof, column, unit, scale, start)
 
-        return self._follow(targets, solve, "deflection", "m", progress)
+        advice = "use more --elements, smaller amplitudes, or --method cycle"
+        return self._follow(targets, solve, ("deflection", "m", advice), progress)
 
     def _iterate_displacement(
         self, u: FloatArray, state: Any, moment_c: FloatArray, force: float, target: float, dof: int, column: int,
@@ -523,13 +526,14 @@ class Beam:
         self,
         levels: FloatArray,
         solve: Callable[..., tuple[FloatArray, Any, FloatArray, int, Any, float]],
-        what: str,
-        unit: str,
+        control: tuple[str, str, str],
         progress: Callable[[int], None] | None,
     ) -> BeamResult:
         """The incremental driver of ``run`` and ``run_displacement``: from the unloaded beam
         through the control ``levels`` (forces or deflections), bisecting an increment that does
-        not converge, committing section states only at converged increments."""
+        not converge, committing section states only at converged increments. ``control``:
+        what the levels are, their unit, and what to change when an increment fails."""
+        what, unit, advice = control
         n_sec = self.weights.size
         state = self.section.initial_state(n_sec)
         u = np.zeros(2 * self.nodes)
@@ -556,7 +560,7 @@ class Beam:
                     if depth >= MAX_BISECTIONS:
                         raise AnalysisError(
                             f"no convergence at load step {i + 1} ({what} {level_from:g} -> {level_to:g} {unit}) after "
-                            f"{MAX_BISECTIONS} bisections; use more --steps, more --elements, or a smaller --force"
+                            f"{MAX_BISECTIONS} bisections; {advice}"
                         ) from None
                     middle = 0.5 * (level_from + level_to)
                     pending[0:0] = [(level_from, middle, depth + 1), (middle, level_to, depth + 1)]
