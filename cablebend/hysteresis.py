@@ -223,7 +223,8 @@ class HysteresisLaw:
         wires, 28 groups (14 with symmetrised capacities).
 
         Sets s_stick (|S| >= 0), s_up, s_down, s_c per group and, per compliant wire, s_of (its
-        group) and s_sign (sgn S, +1 for S = 0) [N m], [N], [N], [-], [-], [-].
+        group) and s_sign (sgn S, +1 for S = 0) [N m], [N], [N], [-], [-], [-]. Wires with
+        S = 0 (on the neutral axis, e.g. ``--phase-deg 0``) form an inert group.
         """
         sign = np.where(self.c_stick < 0.0, -1.0, 1.0)
         key = np.stack([np.abs(self.c_stick), np.where(sign > 0.0, self.c_up, self.c_down),
@@ -236,6 +237,11 @@ class HysteresisLaw:
         self.s_of = np.asarray(of).ravel()
         self.s_sign = sign
         self.s_stick, self.s_up, self.s_down, self.s_c = (np.ascontiguousarray(key[first, i]) for i in range(4))
+        # A wire on the neutral axis (S = 0) never moves (d = 0) and has infinite capacities;
+        # any finite ones serve (series.step then forms no 0 x inf for it).
+        inert = self.s_stick == 0.0
+        self.s_up = np.where(inert, 1.0, self.s_up)
+        self.s_down = np.where(inert, 1.0, self.s_down)
 
     @staticmethod
     def _own_frozen(wires: WireSet, idx: IntArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:

@@ -286,6 +286,21 @@ def test_grouped_series_elements_equal_one_element_per_wire(name: str, symmetris
         np.testing.assert_allclose(a.tangent, b.tangent, rtol=0.0, atol=GROUPING_RTOL * law.ei_max)
 
 
+@pytest.mark.filterwarnings("error")
+def test_wires_on_the_neutral_axis_are_inert_and_warn_nothing() -> None:
+    """--phase-deg 0 puts wires at phi = 0 and pi (S = 0, infinite capacities): they form an
+    inert group that never moves, no 0 x inf arises (numpy warnings are errors here), and the
+    grouped law still equals one element per wire."""
+    cable = shipped_cable("cardinal")
+    law = SectionLaw(cable, 0.26 * cable.rated_tensile_strength, 0.5, "tc", ModelOptions(phase=0.0))
+    grouped, single = HysteresisLaw(law), HysteresisLaw(law, group=False)
+    assert np.any(grouped.s_stick == 0.0)
+    path = np.concatenate([np.linspace(0.0, 0.3, 20), np.linspace(0.3, -0.3, 40), np.linspace(-0.3, 0.1, 20)])
+    a, b = run_history(grouped, path[:, None]), run_history(single, path[:, None])
+    np.testing.assert_allclose(a.moment, b.moment, rtol=0.0, atol=GROUPING_RTOL * np.max(np.abs(b.moment)))
+    assert a.state is not None and np.all(a.state.delta[:, law.wires.stick == 0.0] == 0.0)
+
+
 # ----------------------------------------------------------------- limits and sources
 def test_linear_range_equals_the_compatible_closed_form() -> None:
     """docs/model.md §6: EI(0) = EI_min + sum lever S / (1 + lambda k Delta phi), k Delta phi =
