@@ -508,11 +508,11 @@ class HysteresisLaw:
         if np.count_nonzero(linear) * 2 < n:  # mostly slipping: full arrays beat gathering rows
             trial = np.where(previous[:, None], self.stick[None, :] * state.kappa[:, None], state.delta)
             trial = trial + self.stick[None, :] * dk[:, None]
-            delta = np.clip(trial, -self.down[None, :], self.up[None, :])
+            delta = np.minimum(np.maximum(trial, -self.down[None, :]), self.up[None, :])
             inside = (trial < self.up[None, :]) & (trial > -self.down[None, :])
             moment = self.ei_min * k1 + delta @ self.lever
             tangent = self.ei_min + np.where(inside, self.stick[None, :], 0.0) @ self.lever
-            return SectionUpdate(moment, tangent, replace(state, kappa=k1, delta=delta, direction=direction,
+            return SectionUpdate(moment, tangent, _evolve(state, kappa=k1, delta=delta, direction=direction,
                                                           full_stick=linear))  # fmt: skip
         delta = self.stick[None, :] * k1[:, None]
         moment = self.law.ei_max * k1
@@ -521,12 +521,12 @@ class HysteresisLaw:
         if rows.size:
             start = np.where(previous[rows, None], self.stick[None, :] * state.kappa[rows, None], state.delta[rows])
             trial = start + self.stick[None, :] * dk[rows, None]
-            clipped = np.clip(trial, -self.down[None, :], self.up[None, :])
+            clipped = np.minimum(np.maximum(trial, -self.down[None, :]), self.up[None, :])
             inside = (trial < self.up[None, :]) & (trial > -self.down[None, :])
             delta[rows] = clipped
             moment[rows] = self.ei_min * k1[rows] + clipped @ self.lever
             tangent[rows] = self.ei_min + np.where(inside, self.stick[None, :], 0.0) @ self.lever
-        final = replace(state, kappa=k1, delta=delta, direction=direction, full_stick=linear)
+        final = _evolve(state, kappa=k1, delta=delta, direction=direction, full_stick=linear)
         return SectionUpdate(moment, tangent, final)
 
     def _update_with_series(
