@@ -217,3 +217,35 @@ def test_property_generated_conductors_and_loadings(layers: int, d: float, beta:
     path = np.concatenate([[0.0], history])
     result = run_history(HysteresisLaw(section), path[:, None])
     finite(result.moment, result.tangent)
+
+
+@settings(max_examples=15, deadline=None)
+@given(
+    layers=st.integers(min_value=1, max_value=5),
+    d=st.floats(min_value=0.5, max_value=6.0),
+    beta=st.floats(min_value=2.0, max_value=40.0),
+    e_gpa=st.floats(min_value=20.0, max_value=250.0),
+    fraction=st.floats(min_value=0.02, max_value=0.6),
+    mu=st.floats(min_value=0.0, max_value=3.0),
+    model=st.sampled_from(["sts", "tc"]),
+)
+def test_property_generated_conductors_masing_sweep(layers: int, d: float, beta: float, e_gpa: float, fraction: float,
+                                                    mu: float, model: str) -> None:  # fmt: skip
+    """The displacement-controlled Masing sweep on generated strands: every amplitude converges
+    to finite stresses that grow with Y_b, and the secant-EI Poffenberger-Swart stress lies
+    between the EI_max and EI_min ones (EI_min <= secant EI <= EI_max)."""
+    from cablebend.stress import clamp_sweep
+
+    cable = synthetic(layers, d, beta, e_gpa)
+    tension = fraction * cable.rated_tensile_strength
+    law = SectionLaw(cable, tension, mu, model)  # type: ignore[arg-type]
+    outer = cable.layers[-1]
+    yb = np.geomspace(0.01e-3, 2e-3, 5) * d / 3.0  # amplitudes scaled with the wire size
+    rows = clamp_sweep(law, HysteresisLaw(law).symmetrised(), tension, yb, 0.089 * d / 3.0, 40,
+                       outer.youngs_modulus, outer.wire_diameter)  # fmt: skip
+    total = np.array([r.total for r in rows])
+    bending = np.array([r.bending for r in rows])
+    finite(total, bending, np.array([r.force for r in rows]))
+    assert np.all(np.diff(total) > 0.0) and np.all(np.diff(bending) > 0.0)
+    for r in rows:
+        assert r.ps_ei_max * (1 - 1e-12) <= r.ps_secant <= r.ps_ei_min * (1 + 1e-12)
