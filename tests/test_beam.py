@@ -215,3 +215,45 @@ def test_fine_meshes_run_and_match_the_closed_form(elements: int) -> None:
     beam = constant_beam(1800.07, TENSION, 1.0, elements=elements)
     result = beam.run(np.array([100.0]))
     assert result.deflection[0] == pytest.approx(closed_form_deflection(100.0, TENSION, 1800.07, 1.0)[0], rel=1e-6)
+
+
+#: Two Newton paths to the same equilibria: each stops at a residual of 1e-7 of the load
+#: (RESIDUAL_RTOL), so their deflections agree to about that (measured: deflections 5.5e-16
+#: StS and 4.6e-12 TC of the peak, clamp moments 1.9e-14 and 1.2e-11).
+PREDICTOR_RTOL = 1e-7
+
+
+@pytest.mark.parametrize("model", ["sts", "tc"])
+def test_reversal_predictor_saves_updates_and_keeps_the_equilibria(model: str) -> None:
+    """At a load reversal the first Newton step uses the initial (EI_max) stiffness, not the
+    committed tangent of the old sense: two cycles need fewer section updates and reach the
+    same deflections and clamp moments as without it."""
+    cable = shipped_cable("cardinal")
+    law = SectionLaw(cable, TENSION, 0.5, model)  # type: ignore[arg-type]
+    lam = math.sqrt(TENSION / law.ei_max)
+    force = 5.0 * law.first_slip_curvature * law.ei_max * lam / math.tanh(lam)
+    path = load_path(force, 2, 10).force
+
+    class Counting(HysteresisLaw):
+        calls = 0
+
+        def update(self, state, kappa_new):  # type: ignore[no-untyped-def]
+            Counting.calls += 1
+            return super().update(state, kappa_new)
+
+    class Plain(Beam):
+        def _solve_increment(self, u, state, moment_c, force, scale, start, reverses=False):  # type: ignore[no-untyped-def]  # noqa: ARG002
+            return super()._solve_increment(u, state, moment_c, force, scale, start, False)
+
+    results, calls = [], []
+    for kind in (Beam, Plain):
+        Counting.calls = 0
+        beam = kind(Counting(law), TENSION, make_mesh(1.0, 20, math.sqrt(law.ei_min / TENSION)))
+        results.append(beam.run(path))
+        calls.append(Counting.calls)
+    with_predictor, without = results
+    assert calls[0] < calls[1]
+    peak = np.max(np.abs(without.deflection))
+    np.testing.assert_allclose(with_predictor.deflection, without.deflection, rtol=0, atol=PREDICTOR_RTOL * peak)
+    np.testing.assert_allclose(with_predictor.clamp_moment, without.clamp_moment, rtol=0,
+                               atol=PREDICTOR_RTOL * np.max(np.abs(without.clamp_moment)))  # fmt: skip
