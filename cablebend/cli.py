@@ -1016,20 +1016,22 @@ def stress(
                 rows = [i for i in range(table.rows) if table.data["tension_n"][i] == case.tension
                         and table.data["model"][i] == case.model and table.data["mu"][i] == case.mu]  # fmt: skip
                 y = np.array([table.data["yb_m"][i] for i in rows])
-                ps = amplitude_at_limit(
-                    y, np.array([table.data["stress_ps_ei_min_mpa"][i] for i in rows]), allowed / 1e6
-                )
-                law = amplitude_at_limit(y, np.array([table.data["stress_total_mpa"][i] for i in rows]), allowed / 1e6)
+                ps_stress = np.array([table.data["stress_ps_ei_min_mpa"][i] for i in rows])
+                total = np.array([table.data["stress_total_mpa"][i] for i in rows])
                 sbl = f"the {family} Safe Border Line ({allowed / 1e6:.4g} MPa at {cycles_to_failure:g} cycles)"
-                span = f"{y.min() * 1e3:.4g}-{y.max() * 1e3:.4g} mm"
 
-                def reached(value: float, span: str = span) -> str:
+                def reached(stress: np.ndarray, y: np.ndarray = y, limit: float = allowed / 1e6) -> str:
+                    # Every stress grows with Y_b: the smallest amplitude decides "already above".
+                    smallest = int(np.argmin(y))
+                    value = amplitude_at_limit(y, stress, limit)
                     if math.isfinite(value):
                         return f"reaches it at Y_b = {value * 1e3:.4g} mm"
-                    return f"does not reach it within Y_b = {span}"
+                    if stress[smallest] >= limit:
+                        return f"exceeds it already at the smallest Y_b computed, {y[smallest] * 1e3:.4g} mm"
+                    return f"does not reach it within Y_b = {y.min() * 1e3:.4g}-{y.max() * 1e3:.4g} mm"
 
                 _say(quiet, f"  {case.model} at {case.tension_rts:.4g} RTS, {sbl}: the PS stress (EI_min) "
-                     f"{reached(ps)}, the section law's total stress {reached(law)}")  # fmt: skip
+                     f"{reached(ps_stress)}, the section law's total stress {reached(total)}")  # fmt: skip
         _summary(quiet, "stress", desc.name, cases, f"{amplitudes.size} amplitudes at x = {point:g} m", start)
 
     _run(body)

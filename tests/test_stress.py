@@ -313,3 +313,21 @@ def test_stress_method_column_and_paper_reading_falls_back_to_cycles() -> None:
         assert [r["method"] for r in csv.DictReader(result.stdout.splitlines())] == ["cycle"]
     bad = runner.invoke(app, ["stress", "cardinal", "--yb", "0.2mm", "--method", "fast"])
     assert bad.exit_code == 2 and "--method = 'fast': allowed values are masing, cycle" in bad.stderr
+
+
+@pytest.mark.parametrize(
+    ("amplitudes", "phrase"),
+    [
+        ("0.05mm,0.1mm", "the PS stress (EI_min) does not reach it within Y_b = 0.05-0.1 mm"),
+        ("0.2mm,0.5mm", "the PS stress (EI_min) reaches it at Y_b = "),
+        ("0.5mm,1mm", "the PS stress (EI_min) exceeds it already at the smallest Y_b computed, 0.5 mm"),
+    ],
+)
+def test_limit_summary_says_below_crossing_or_already_above(amplitudes: str, phrase: str) -> None:
+    """The Safe Border Line (8.73 MPa at 5e8 cycles) against PS-EI_min stresses of 1.5-2.9 MPa
+    (below), 5.9-14.7 MPa (crossing) and 14.7-29.3 MPa (above from the first amplitude): a
+    stress already above the line is not reported as "does not reach it"."""
+    result = CliRunner().invoke(app, ["stress", "cardinal", "--tension", "0.2", "--model", "sts", "--yb", amplitudes,
+                                      "--limit", "sbl", "--elements", "40", "-o", "-"])  # fmt: skip
+    assert result.exit_code == 0, result.stderr
+    assert phrase in result.stderr
