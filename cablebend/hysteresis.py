@@ -122,6 +122,15 @@ class SectionUpdate:
     state: SectionState
 
 
+def _return_map(
+    trial: FloatArray, stick: FloatArray, up: FloatArray, down: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """Elastic-perfectly-plastic return map of StS wires (exact for any step): the trial
+    tension increment clipped to [-down, up] [N], and d(Delta T)/dkappa, S inside the limits
+    and 0 at them [N m]. ``stick``, ``up``, ``down`` per wire (broadcast over the sections)."""
+    return np.minimum(np.maximum(trial, -down), up), np.where((trial < up) & (trial > -down), stick, 0.0)
+
+
 def _evolve(state: SectionState, **changes: object) -> SectionState:
     """``dataclasses.replace`` for the hot path: a copy of ``state`` with ``changes``, without
     replace's per-field introspection (SectionState has no __post_init__ or validation)."""
@@ -480,10 +489,7 @@ class HysteresisLaw:
         if self.series:
             return self._update_with_series(state, k1, dk, sense, moving, direction)
         # StS wires: elastic-perfectly-plastic return map (exact for any step).
-        trial = state.delta + self.stick[None, :] * dk[:, None]
-        delta = np.clip(trial, -self.down[None, :], self.up[None, :])
-        inside = (trial < self.up[None, :]) & (trial > -self.down[None, :])
-        slope = np.where(inside, self.stick[None, :], 0.0)
+        delta, slope = _return_map(state.delta + self.stick[None, :] * dk[:, None], self.stick, self.up, self.down)
         delta = np.where(self.plain[None, :], delta, state.delta)
         slope = np.where(self.plain[None, :], slope, 0.0)
 
@@ -507,11 +513,9 @@ class HysteresisLaw:
         linear = previous & (np.abs(k1) < self.stick_limit)
         if np.count_nonzero(linear) * 2 < n:  # mostly slipping: full arrays beat gathering rows
             trial = np.where(previous[:, None], self.stick[None, :] * state.kappa[:, None], state.delta)
-            trial = trial + self.stick[None, :] * dk[:, None]
-            delta = np.minimum(np.maximum(trial, -self.down[None, :]), self.up[None, :])
-            inside = (trial < self.up[None, :]) & (trial > -self.down[None, :])
+            delta, slope = _return_map(trial + self.stick[None, :] * dk[:, None], self.stick, self.up, self.down)
             moment = self.ei_min * k1 + delta @ self.lever
-            tangent = self.ei_min + np.where(inside, self.stick[None, :], 0.0) @ self.lever
+            tangent = self.ei_min + slope @ self.lever
             return SectionUpdate(moment, tangent, _evolve(state, kappa=k1, delta=delta, direction=direction,
                                                           full_stick=linear))  # fmt: skip
         delta = self.stick[None, :] * k1[:, None]
@@ -520,12 +524,10 @@ class HysteresisLaw:
         rows = np.flatnonzero(~linear)
         if rows.size:
             start = np.where(previous[rows, None], self.stick[None, :] * state.kappa[rows, None], state.delta[rows])
-            trial = start + self.stick[None, :] * dk[rows, None]
-            clipped = np.minimum(np.maximum(trial, -self.down[None, :]), self.up[None, :])
-            inside = (trial < self.up[None, :]) & (trial > -self.down[None, :])
+            clipped, slope = _return_map(start + self.stick[None, :] * dk[rows, None], self.stick, self.up, self.down)
             delta[rows] = clipped
             moment[rows] = self.ei_min * k1[rows] + clipped @ self.lever
-            tangent[rows] = self.ei_min + np.where(inside, self.stick[None, :], 0.0) @ self.lever
+            tangent[rows] = self.ei_min + slope @ self.lever
         final = _evolve(state, kappa=k1, delta=delta, direction=direction, full_stick=linear)
         return SectionUpdate(moment, tangent, final)
 
@@ -543,9 +545,7 @@ class HysteresisLaw:
         if plain.size:
             stick = self.stick[plain]
             trial = state.delta[:, plain] + stick[None, :] * dk[:, None]
-            up, down = self.up[plain], self.down[plain]
-            delta[:, plain] = np.minimum(np.maximum(trial, -down), up)
-            slope[:, plain] = np.where((trial < up) & (trial > -down), stick, 0.0)
+            delta[:, plain], slope[:, plain] = _return_map(trial, stick, self.up[plain], self.down[plain])
         d_c, s_c, contacts = self._update_series(state, k1, sense, moving)
         delta[:, self.idx] = d_c
         slope[:, self.idx] = s_c
