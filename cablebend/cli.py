@@ -980,16 +980,11 @@ def stress(
 
         family = ""
         if limit == "sbl":
-            from cablebend.checks import KNOWN_MATERIALS
-
-            for number, lay in enumerate(desc.layers, start=1):
-                if lay.material.lower() not in KNOWN_MATERIALS:
-                    known = ", ".join(KNOWN_MATERIALS)
-                    raise InputError(
-                        f"--limit sbl: layers[{number}].material = {lay.material!r} is not a known material, so the "
-                        f"aluminium layers that select the Safe Border Line are unknown (known: {known})"
-                    )
-            family = sbl_family(desc.aluminium_layers())
+            try:
+                layers = desc.aluminium_layers()
+            except InputError as error:
+                raise InputError(f"--limit sbl: {error}") from None
+            family = sbl_family(layers)
         allowed = sbl_stress(cycles_to_failure, family) if limit == "sbl" else None
         bar = _Progress(quiet, f"stress {desc.name}")
         try:

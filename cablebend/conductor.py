@@ -225,11 +225,20 @@ class Conductor(BaseModel):
     def aluminium_layers(self) -> int:
         """Helical layers of aluminium or aluminium-alloy wires (the layer count that selects
         the Safe Border Line, cablebend.stress), by the material names of
-        cablebend.checks.ALUMINIUM_MATERIALS
-        [-]. Callers that rely on it check first that every material name is a known one
-        (an unknown name such as 'AL1' is not guessed at)."""
-        from cablebend.checks import ALUMINIUM_MATERIALS
+        cablebend.checks.ALUMINIUM_MATERIALS [-].
 
+        Raises:
+            InputError: a layer's material name is not one of cablebend.checks.KNOWN_MATERIALS
+                (an unknown name such as 'AL1' is not guessed at).
+        """
+        from cablebend.checks import ALUMINIUM_MATERIALS, KNOWN_MATERIALS
+
+        for number, lay in enumerate(self.layers, start=1):
+            if lay.material.lower() not in KNOWN_MATERIALS:
+                raise InputError(
+                    f"layers[{number}].material = {lay.material!r} is not a known material, so the aluminium layers "
+                    f"that select the Safe Border Line are unknown (known: {', '.join(KNOWN_MATERIALS)})"
+                )
         return sum(1 for lay in self.layers if lay.material.lower() in ALUMINIUM_MATERIALS)
 
     def construction(self) -> str:
