@@ -450,13 +450,14 @@ class Beam:
         forces = np.asarray(forces, dtype=np.float64)
         scale = max(float(np.max(np.abs(forces))), 1e-12) if forces.size else 1.0
 
-        last = [0.0]  # sense of the last converged increment
+        last = 0.0  # sense of the last converged increment
 
         def solve(u: FloatArray, state: Any, moment_c: FloatArray, force: float, target: float,
                   start: Any) -> tuple[FloatArray, Any, FloatArray, int, Any, float]:  # fmt: skip
+            nonlocal last
             sense = math.copysign(1.0, target - force) if target != force else 0.0
-            out = self._solve_increment(u, state, moment_c, target, scale, start, sense * last[0] < 0.0)
-            last[0] = sense or last[0]
+            out = self._solve_increment(u, state, moment_c, target, scale, start, sense * last < 0.0)
+            last = sense or last
             return (*out, target)
 
         return self._follow(
@@ -528,8 +529,7 @@ class Beam:
             du = du_r + d_force * du_f
             if self._at_roundoff(du, trial_u, norm, scale, update, ext):
                 return trial_u, update.state, update.moment, iteration - 1, update, force
-            trial_u = trial_u.copy()
-            trial_u[free] += du
+            trial_u[free] += du  # in place: trial_u is this increment's own copy of u
             force += d_force
             if not (np.all(np.isfinite(trial_u)) and math.isfinite(force)):
                 break
