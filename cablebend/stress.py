@@ -37,8 +37,7 @@ import numpy as np
 
 from cablebend.errors import AnalysisError, InputError
 from cablebend.geometry import FloatArray
-
-IntArray = np.ndarray
+from cablebend.series import IntArray
 
 #: Measuring point of vibration recorders: 89 mm (3.5 in) from the last point of contact
 #: (IEEE Committee Report 1966, standardisation of conductor vibration measurements) [m].
