@@ -193,14 +193,21 @@ def synthetic(layers: int, d: float, beta_deg: float, e_gpa: float) -> Cable:
     return Cable("synthetic", tuple(out), 1e5, 0.5, tuple([math.nan] + [240e6] * layers))
 
 
+#: The generated strands of the property tests (``synthetic``): layers, wire diameter [mm],
+#: lay angle [deg], Young's modulus [GPa], and the friction coefficient.
+STRAND = {
+    "layers": st.integers(min_value=1, max_value=5),
+    "d": st.floats(min_value=0.5, max_value=6.0),
+    "beta": st.floats(min_value=2.0, max_value=40.0),
+    "e_gpa": st.floats(min_value=20.0, max_value=250.0),
+    "mu": st.floats(min_value=0.0, max_value=3.0),
+}
+
+
 @settings(max_examples=30, deadline=None)
 @given(
-    layers=st.integers(min_value=1, max_value=5),
-    d=st.floats(min_value=0.5, max_value=6.0),
-    beta=st.floats(min_value=2.0, max_value=40.0),
-    e_gpa=st.floats(min_value=20.0, max_value=250.0),
+    **STRAND,
     fraction=st.floats(min_value=0.01, max_value=0.9),
-    mu=st.floats(min_value=0.0, max_value=3.0),
     which=st.sampled_from(range(3)),
     history=st.lists(st.floats(min_value=-0.5, max_value=0.5), min_size=1, max_size=6),
 )
@@ -220,28 +227,22 @@ def test_property_generated_conductors_and_loadings(layers: int, d: float, beta:
 
 
 @settings(max_examples=15, deadline=None)
-@given(
-    layers=st.integers(min_value=1, max_value=5),
-    d=st.floats(min_value=0.5, max_value=6.0),
-    beta=st.floats(min_value=2.0, max_value=40.0),
-    e_gpa=st.floats(min_value=20.0, max_value=250.0),
-    fraction=st.floats(min_value=0.02, max_value=0.6),
-    mu=st.floats(min_value=0.0, max_value=3.0),
-    model=st.sampled_from(["sts", "tc"]),
-)
+@given(**STRAND, fraction=st.floats(min_value=0.02, max_value=0.6), model=st.sampled_from(["sts", "tc"]))
 def test_property_generated_conductors_masing_sweep(layers: int, d: float, beta: float, e_gpa: float, fraction: float,
                                                     mu: float, model: str) -> None:  # fmt: skip
     """The displacement-controlled Masing sweep on generated strands: every amplitude converges
     to finite stresses that grow with Y_b, and the secant-EI Poffenberger-Swart stress lies
     between the EI_max and EI_min ones (EI_min <= secant EI <= EI_max)."""
-    from cablebend.stress import clamp_sweep
+    from cablebend.stress import SPAN_IN_LAYERS, clamp_sweep
 
     cable = synthetic(layers, d, beta, e_gpa)
     tension = fraction * cable.rated_tensile_strength
     law = SectionLaw(cable, tension, mu, model)  # type: ignore[arg-type]
     outer = cable.layers[-1]
     yb = np.geomspace(0.01e-3, 2e-3, 5) * d / 3.0  # amplitudes scaled with the wire size
-    rows = clamp_sweep(law, HysteresisLaw(law).symmetrised(), tension, yb, 0.089 * d / 3.0, 40,
+    # The measuring point scaled too, inside the modelled span (SPAN_IN_LAYERS / p with EI_max).
+    x = min(0.089 * d / 3.0, 0.5 * SPAN_IN_LAYERS * math.sqrt(law.ei_max / tension))
+    rows = clamp_sweep(law, HysteresisLaw(law).symmetrised(), tension, yb, x, 40,
                        outer.youngs_modulus, outer.wire_diameter)  # fmt: skip
     total = np.array([r.total for r in rows])
     bending = np.array([r.bending for r in rows])
