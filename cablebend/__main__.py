@@ -1,5 +1,5 @@
 """``python -m cablebend``: the command line."""
 
-from cablebend.cli import app
+from cablebend.cli import run
 
-app(prog_name="cablebend")
+run()

@@ -31,8 +31,41 @@ KD = 3
 SMALL_DOFS = 128
 
 
-def cholesky(ab: FloatArray) -> FloatArray:
-    """Upper Cholesky factor U (K = U^T U) of a banded SPD matrix, in the same band form [-].
+class Factor:
+    """Upper Cholesky factor U (K = U^T U) of a banded SPD matrix, from ``cholesky``.
+
+    Small systems keep the four band rows as lists, (a_j, b_j, c_j, d_j) = (U[j-3, j],
+    U[j-2, j], U[j-1, j], U[j, j]), which the pure-Python solve reads without conversion;
+    large ones LAPACK's band array.
+    """
+
+    __slots__ = ("_back", "_band", "_cols")
+
+    def __init__(self, band: FloatArray | None = None, cols: tuple[list[float], ...] | None = None) -> None:
+        self._band = band
+        self._cols = cols
+        #: Back substitution's row coefficients U[i, i+1], U[i, i+2], U[i, i+3] (0 past the end).
+        self._back: tuple[list[float], list[float], list[float]] | None = None
+        if cols is not None:
+            a, b, c, _ = cols
+            self._back = ([*c[1:], 0.0], [*b[2:], 0.0, 0.0], [*a[3:], 0.0, 0.0, 0.0])
+
+    @property
+    def band(self) -> FloatArray:
+        """U in the upper band form of the matrix, shape (KD + 1, n) [-]."""
+        if self._band is None:
+            assert self._cols is not None
+            self._band = np.array(self._cols, dtype=np.float64).reshape(KD + 1, -1)
+        return self._band
+
+
+def cholesky(ab: FloatArray) -> Factor:
+    """Upper Cholesky factor U (K = U^T U) of a banded SPD matrix [-].
+
+    Column j of U from the columns before it (Golub & Van Loan Alg. 4.3.5 with bandwidth 3),
+    with (a_j, b_j, c_j, d_j) = (U[j-3, j], U[j-2, j], U[j-1, j], U[j, j]):
+    a_j = K[j-3, j] / d_(j-3), b_j = (K[j-2, j] - c_(j-2) a_j) / d_(j-2),
+    c_j = (K[j-1, j] - b_(j-1) a_j - c_(j-1) b_j) / d_(j-1), d_j = sqrt(K[j, j] - a_j^2 - b_j^2 - c_j^2).
 
     Args:
         ab: The matrix in upper band form, shape (KD + 1, n); the unused top-left entries are
@@ -45,7 +78,7 @@ def cholesky(ab: FloatArray) -> FloatArray:
         raise ValueError(f"band of {ab.shape[0]} rows, expected {KD + 1}")
     n = ab.shape[1]
     if n == 0:
-        return np.zeros((KD + 1, 0))
+        return Factor(cols=([], [], [], []))
     if n > SMALL_DOFS:
         from scipy.linalg import cholesky_banded
 
@@ -54,51 +87,58 @@ def cholesky(ab: FloatArray) -> FloatArray:
             factor[: KD - j, j] = 0.0
         if not np.all(np.isfinite(factor)):  # LAPACK lets NaN and inf through: as the Python path
             raise np.linalg.LinAlgError("the matrix is not finite")
-        return factor
-    # Three decoupled identity columns before and after make every column interior (no
-    # boundary cases): they factor to themselves and couple to nothing.
-    pad = [[0.0, 0.0, 0.0, 1.0]] * KD
-    body = ab.T.tolist()  # body[j][r] = K[j - KD + r, j]
-    for j in range(min(KD, n)):
-        body[j][: KD - j] = [0.0] * (KD - j)
-    cols = [list(p) for p in pad] + body + [list(p) for p in pad]
-    for j in range(KD, n + KD):
-        c0, c1, c2, c3 = cols[j]
-        pivot = c3 - c0 * c0 - c1 * c1 - c2 * c2
-        if not pivot > 0.0 or not math.isfinite(pivot):
-            raise np.linalg.LinAlgError(f"{j - KD + 1}-th leading minor not positive definite")
-        d = math.sqrt(pivot)
-        cols[j][KD] = d
-        # Row j of U (Golub & Van Loan Alg. 4.3.5): U[j, j+m] = (K[j, j+m] - sum_k U[k, j] U[k, j+m]) / d
-        a, b, e = cols[j + 1], cols[j + 2], cols[j + 3]
-        a[2] = (a[2] - c1 * a[0] - c2 * a[1]) / d
-        b[1] = (b[1] - c2 * b[0]) / d
-        e[0] = e[0] / d
-    return np.ascontiguousarray(np.array(cols[KD : n + KD], dtype=np.float64).T)
+        return Factor(band=factor)
+    k0, k1, k2, k3 = ab.tolist()  # k_r[j] = K[j - KD + r, j]
+    for r, row in enumerate((k0, k1, k2)):  # the unused corner: K[i, j] with i < 0
+        row[: KD - r] = [0.0] * min(KD - r, n)
+    a_out: list[float] = []
+    b_out: list[float] = []
+    c_out: list[float] = []
+    d_out: list[float] = []
+    add_a, add_b, add_c, add_d = a_out.append, b_out.append, c_out.append, d_out.append
+    sqrt, inf = math.sqrt, math.inf
+    # Rolling values of the three previous columns (identity columns before the first one).
+    b1 = c1 = c2 = 0.0
+    d1 = d2 = d3 = 1.0
+    for j, (e0, e1, e2, e3) in enumerate(zip(k0, k1, k2, k3, strict=True)):
+        a = e0 / d3
+        b = (e1 - c2 * a) / d2
+        c = (e2 - b1 * a - c1 * b) / d1
+        pivot = e3 - a * a - b * b - c * c
+        if not 0.0 < pivot < inf:  # also NaN
+            raise np.linalg.LinAlgError(f"{j + 1}-th leading minor not positive definite")
+        d = sqrt(pivot)
+        add_a(a)
+        add_b(b)
+        add_c(c)
+        add_d(d)
+        d3, d2, d1 = d2, d1, d
+        c2, b1, c1 = c1, b, c
+    cols = (a_out, b_out, c_out, d_out)
+    return Factor(cols=cols)
 
 
-def solve(factor: FloatArray, rhs: FloatArray) -> FloatArray:
+def solve(factor: Factor, rhs: FloatArray) -> FloatArray:
     """x with U^T U x = rhs for the factor of ``cholesky`` (forward, then back substitution) [-].
 
-    ``rhs`` is one vector (n,), the beam's residual."""
-    n = factor.shape[1]
-    if n > SMALL_DOFS:
+    ``rhs`` is one vector (n,), the beam's residual. Forward: y_j = (rhs_j - a_j y_(j-3) -
+    b_j y_(j-2) - c_j y_(j-1)) / d_j; back: x_i = (y_i - U[i, i+1] x_(i+1) - U[i, i+2] x_(i+2)
+    - U[i, i+3] x_(i+3)) / d_i."""
+    if factor._cols is None or factor._back is None:
         from scipy.linalg import cho_solve_banded
 
-        return np.asarray(cho_solve_banded((factor, False), rhs, check_finite=False), dtype=np.float64)
-    cols = factor.T.tolist()
-    y = [0.0] * KD + [float(v) for v in rhs] + [0.0] * KD
-    for j in range(KD, n + KD):  # U^T y = rhs
-        c0, c1, c2, c3 = cols[j - KD]
-        y[j] = (y[j] - c0 * y[j - 3] - c1 * y[j - 2] - c2 * y[j - 1]) / c3
-    for j in range(n + KD - 1, KD - 1, -1):  # U x = y; the trailing pad is 0
-        i = j - KD
-        s = y[j]
-        if i + 1 < n:
-            s -= cols[i + 1][2] * y[j + 1]
-        if i + 2 < n:
-            s -= cols[i + 2][1] * y[j + 2]
-        if i + 3 < n:
-            s -= cols[i + 3][0] * y[j + 3]
-        y[j] = s / cols[i][KD]
-    return np.array(y[KD : n + KD], dtype=np.float64)
+        return np.asarray(cho_solve_banded((factor._band, False), rhs, check_finite=False), dtype=np.float64)
+    a_col, b_col, c_col, d_col = factor._cols
+    y: list[float] = []
+    y1 = y2 = y3 = 0.0
+    for a, b, c, d, r in zip(a_col, b_col, c_col, d_col, np.asarray(rhs, dtype=np.float64).tolist(), strict=True):
+        v = (r - a * y3 - b * y2 - c * y1) / d
+        y.append(v)
+        y3, y2, y1 = y2, y1, v
+    up1, up2, up3 = factor._back
+    x1 = x2 = x3 = 0.0
+    for i in range(len(y) - 1, -1, -1):
+        v = (y[i] - up1[i] * x1 - up2[i] * x2 - up3[i] * x3) / d_col[i]
+        y[i] = v
+        x3, x2, x1 = x2, x1, v
+    return np.array(y, dtype=np.float64)

@@ -58,6 +58,11 @@ ROUNDING_FACTOR = 1.0
 CORRECTION_RTOL = 1e-10
 #: Half-bandwidth of the stiffness matrix (Hermite elements: 2 dofs per node, 4 per element).
 BANDWIDTH = 3
+#: Up to this many elements the curvature and residual operators are also kept as dense
+#: matrices (one matrix-vector product each instead of a gather, einsum and scatter: about
+#: 3x fewer numpy calls per Newton iteration at the default 20 elements; 0.2 MB at 64).
+#: Larger meshes use the element-wise forms, O(N) in memory and time.
+DENSE_ELEMENTS = 64
 #: Iterations of the fixed-stiffness fallback (linear convergence, but it needs no tangent).
 FIXED_ITERATIONS = 300
 
@@ -252,7 +257,25 @@ class Beam:
         rr = np.broadcast_to(r, (ne, 4, 4))[self._band_keep]
         cc = np.broadcast_to(c, (ne, 4, 4))[self._band_keep]
         self._band_flat = (BANDWIDTH + rr - cc) * self.free.size + cc
-        self._fixed: FloatArray | None = None
+        # The same entries as one stacked product (band_stiffness): the weighted outer products
+        # w_q B_qk B_ql per element, shape (ne, 3, 16), the geometric stiffness flat, and the
+        # flat indices of the kept entries.
+        self._bb_w = (self.weights.reshape(ne, 3, 1, 1) * b[:, :, :, None] * b[:, :, None, :]).reshape(ne, 3, 16)
+        self._kg_flat = self.kg_e.reshape(ne, 16)
+        self._band_index = np.flatnonzero(self._band_keep.reshape(-1))
+        # Small meshes: kappa = C u, residual = R_b (w M) + R_g u - ext over the free dofs, the
+        # same sums as curvatures / _residual assembled once (tested equal to rounding).
+        self._curvature_matrix: FloatArray | None = None
+        if ne <= DENSE_ELEMENTS:
+            curv = np.zeros((3 * ne, ndof))
+            rows = np.arange(3 * ne).reshape(ne, 3)
+            np.add.at(curv, (rows[:, :, None], self.dofs[:, None, :]), b)
+            geo = np.zeros((ndof, ndof))
+            np.add.at(geo, (self.dofs[:, :, None], self.dofs[:, None, :]), self.kg_e)
+            self._curvature_matrix = curv
+            self._bending_matrix = np.ascontiguousarray((curv * self.weights[:, None]).T[self.free])
+            self._geometric_matrix = np.ascontiguousarray(geo[self.free])
+        self._fixed: banded.Factor | None = None
         #: Banded stiffness at EI_max and its Cholesky factor, computed once (fixed-stiffness
         #: iteration) [N/m].
         #: How often each fallback ran: ``bounded_tangent`` (the consistent tangent made the
@@ -273,6 +296,8 @@ class Beam:
 
     def curvatures(self, u: FloatArray) -> FloatArray:
         """Curvature at every integration point for nodal dofs u [1/m]."""
+        if self._curvature_matrix is not None:
+            return np.asarray(self._curvature_matrix @ u, dtype=np.float64)
         return np.asarray(np.einsum("eqk,ek->eq", self.b, u[self.dofs]).ravel(), dtype=np.float64)
 
     def _forces(self, moment: FloatArray, u: FloatArray) -> FloatArray:
@@ -284,6 +309,9 @@ class Beam:
 
     def _residual(self, moment: FloatArray, u: FloatArray, ext: FloatArray) -> FloatArray:
         """Free-dof residual: internal minus external nodal forces [N]."""
+        if self._curvature_matrix is not None:
+            internal = self._bending_matrix @ moment + self._geometric_matrix @ u
+            return np.asarray(internal - ext[self.free], dtype=np.float64)
         ne = self.h.size
         bend = np.einsum("eqk,eq->ek", self.b, (self.weights * moment).reshape(ne, 3))
         geo = np.einsum("ekl,el->ek", self.kg_e, u[self.dofs])
@@ -322,12 +350,15 @@ class Beam:
     def band_stiffness(self, tangent: FloatArray) -> FloatArray:
         """The free-dof tangent stiffness in banded upper form, shape (4, free dofs) [N/m]:
         ``band[3 + i - j, j] = K[i, j]`` for i <= j (O(N) assembly)."""
-        values = self._element_stiffness(tangent)[self._band_keep]
+        ne = self.h.size
+        # ∫ B^T EI_t B dx + K_g per element (as _element_stiffness, one stacked product).
+        element = np.matmul(tangent.reshape(ne, 1, 3), self._bb_w).reshape(ne, 16) + self._kg_flat
+        values = element.ravel()[self._band_index]
         n = self.free.size
         band = np.bincount(self._band_flat, weights=values, minlength=(BANDWIDTH + 1) * n)
         return np.asarray(band.reshape(BANDWIDTH + 1, n), dtype=np.float64)
 
-    def _fixed_factor(self) -> FloatArray:
+    def _fixed_factor(self) -> banded.Factor:
         """Cholesky factor of the banded stiffness with EI_max at every section, computed once."""
         if self._fixed is None:
             self._fixed = banded.cholesky(self.band_stiffness(np.full(self.weights.size, self.section.ei_max)))
@@ -354,7 +385,7 @@ class Beam:
 
     def _tangent_factor(
         self, update: Any, kappa_c: FloatArray, moment_c: FloatArray, u: FloatArray
-    ) -> FloatArray | None:
+    ) -> banded.Factor | None:
         """Cholesky factor of the consistent tangent stiffness while the system stays positive
         definite (quadratic convergence; the banded Cholesky is the definiteness test), else of
         the bounded tangent (only the TC paper reading's slip windows need it); None when

@@ -1149,3 +1149,32 @@ def bench(
              f"{time.perf_counter() - start:.1f} s")  # fmt: skip
 
     _run(body)
+
+
+def run(argv: list[str] | None = None) -> None:
+    """The console entry point (``cablebend``, ``python -m cablebend``): the typer app, with
+    only the command named on the command line built.
+
+    typer builds a click command for every registered command before it parses anything,
+    resolving each one's annotations twice (about 9 % of a default ``cablebend ei``, measured
+    in instructions with callgrind). When the first argument names a command, the others are
+    left out of that build: its parsing, help and errors are the same. Anything else (no
+    argument, ``--help``, ``--version``, an unknown name, shell completion) builds them all.
+    """
+    import os
+
+    args = sys.argv[1:] if argv is None else argv
+    commands = app.registered_commands
+    from typer.main import get_command_name
+
+    names = {info.name or get_command_name(getattr(info.callback, "__name__", "")): info for info in commands}
+    chosen = names.get(args[0]) if args else None
+    completing = any(key.startswith("_") and key.endswith("_COMPLETE") for key in os.environ)
+    if chosen is None or completing:
+        app(args=args, prog_name="cablebend")
+        return
+    app.registered_commands = [chosen]
+    try:
+        app(args=args, prog_name="cablebend")
+    finally:
+        app.registered_commands = commands

@@ -128,7 +128,10 @@ def _return_map(
     """Elastic-perfectly-plastic return map of StS wires (exact for any step): the trial
     tension increment clipped to [-down, up] [N], and d(Delta T)/dkappa, S inside the limits
     and 0 at them [N m]. ``stick``, ``up``, ``down`` per wire (broadcast over the sections)."""
-    return np.minimum(np.maximum(trial, -down), up), np.where((trial < up) & (trial > -down), stick, 0.0)
+    low = -down
+    # The slope as stick x (inside the limits): a product with the mask, not np.where, which
+    # costs about twice as much on the beam's (sections, wires) arrays (issue 10).
+    return np.minimum(np.maximum(trial, low), up), stick * ((trial < up) & (trial > low))
 
 
 def _evolve(state: SectionState, **changes: object) -> SectionState:
@@ -512,7 +515,11 @@ class HysteresisLaw:
         previous = np.ones(n, dtype=bool) if state.full_stick is None else state.full_stick
         linear = previous & (np.abs(k1) < self.stick_limit)
         if np.count_nonzero(linear) * 2 < n:  # mostly slipping: full arrays beat gathering rows
-            trial = np.where(previous[:, None], self.stick[None, :] * state.kappa[:, None], state.delta)
+            trial = state.delta
+            if previous.any():  # full stick so far: Delta T = S kappa exactly (rows, not np.where)
+                rows = np.flatnonzero(previous)
+                trial = trial.copy()
+                trial[rows] = self.stick[None, :] * state.kappa[rows, None]
             delta, slope = _return_map(trial + self.stick[None, :] * dk[:, None], self.stick, self.up, self.down)
             moment = self.ei_min * k1 + delta @ self.lever
             tangent = self.ei_min + slope @ self.lever

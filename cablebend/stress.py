@@ -342,7 +342,15 @@ def check_cycle(result: object, path: object, yb: float) -> None:
     top_1, top_2 = float(w[last[0] - 1]), float(w[last[1] - 1])
     bottom_2 = float(np.min(w[last[0] - 1 : last[1]]))
     area = loop_area(result.force, w, last)  # type: ignore[attr-defined]
-    if abs(top_2 - top_1) > CYCLE_RTOL * peak or abs(top_2 + bottom_2) > SYMMETRY_RTOL * peak or area < 0.0:
+    # Dissipative to the closure tolerance: an area above -CYCLE_RTOL x peak force x peak
+    # deflection is the level to which the cycle closes at all (a constant-EI beam, whose loop
+    # is zero, computes -5.6e-10 J against that 1.9e-7 J: Y_b = 0.5 mm, EI = 5 N m^2, x = 0.3 m).
+    work = float(np.max(np.abs(result.force))) * peak  # type: ignore[attr-defined]
+    if (
+        abs(top_2 - top_1) > CYCLE_RTOL * peak
+        or abs(top_2 + bottom_2) > SYMMETRY_RTOL * peak
+        or area < -CYCLE_RTOL * work
+    ):
         raise AnalysisError(
             f"Y_b = {yb:g} m: the load cycle is not stabilised, symmetric and dissipative (peaks {top_1:.6g} / "
             f"{top_2:.6g} / {bottom_2:.6g} m, area {area:.3g} J); use more --steps"

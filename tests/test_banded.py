@@ -41,7 +41,7 @@ def test_factor_and_solve_equal_lapack_and_a_dense_solve(n: int) -> None:
     reference = cholesky_banded(ab)
     for j in range(min(3, n)):  # LAPACK leaves the unused corner as it was
         reference[: 3 - j, j] = 0.0
-    assert np.allclose(factor, reference, rtol=0.0, atol=FACTOR_RTOL * np.abs(reference).max())
+    assert np.allclose(factor.band, reference, rtol=0.0, atol=FACTOR_RTOL * np.abs(reference).max())
     rhs = np.random.default_rng(n + 1).normal(size=n)
     x = banded.solve(factor, rhs)
     assert np.linalg.norm(dense @ x - rhs) <= RESIDUAL_RTOL * np.linalg.norm(rhs)
@@ -67,7 +67,7 @@ def test_indefinite_and_non_finite_matrices_raise(n: int) -> None:
 
 
 def test_empty_matrix_has_an_empty_factor() -> None:
-    assert banded.cholesky(np.zeros((4, 0))).shape == (4, 0)
+    assert banded.cholesky(np.zeros((4, 0))).band.shape == (4, 0)
 
 
 def test_a_small_beam_does_not_import_scipy() -> None:

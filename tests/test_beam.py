@@ -208,6 +208,27 @@ def test_banded_stiffness_equals_the_dense_assembly(span: float | None) -> None:
     assert np.allclose(rebuilt, dense, rtol=1e-15, atol=1e-12 * np.abs(dense).max())
 
 
+@pytest.mark.parametrize("span", [None, 0.5])
+def test_small_mesh_dense_operators_equal_the_element_wise_forms(span: float | None) -> None:
+    """Up to DENSE_ELEMENTS the curvature and the residual are dense matrix-vector products
+    assembled once; they are the element-wise sums (gather, einsum, scatter) to rounding
+    (1e-14 of the largest term: the same sums in another order), free end and far pin."""
+    from cablebend.beam import DENSE_ELEMENTS
+
+    beam = constant_beam(1800.07, TENSION, 1.0, elements=17, span=span)
+    assert beam._curvature_matrix is not None
+    rng = np.random.default_rng(3)
+    u = rng.normal(size=beam.ndof) * 1e-3
+    moment = rng.normal(size=beam.weights.size) * 10.0
+    ext = rng.normal(size=beam.ndof)
+    dense_kappa, dense_r = beam.curvatures(u), beam._residual(moment, u, ext)
+    beam._curvature_matrix = None  # the element-wise path of larger meshes
+    kappa, r = beam.curvatures(u), beam._residual(moment, u, ext)
+    assert np.allclose(dense_kappa, kappa, rtol=0.0, atol=1e-14 * np.abs(kappa).max())
+    assert np.allclose(dense_r, r, rtol=0.0, atol=1e-14 * np.abs(r).max())
+    assert constant_beam(1800.07, TENSION, 1.0, elements=DENSE_ELEMENTS + 1)._curvature_matrix is None
+
+
 @pytest.mark.parametrize("elements", [1024, 10000])
 def test_fine_meshes_run_and_match_the_closed_form(elements: int) -> None:
     """Issue 10: --elements 1024 overflowed (g**elements); 10 000 elements must run. Closed form

@@ -265,6 +265,40 @@ def test_version_and_python_m() -> None:
     assert done.returncode == 0 and done.stdout.startswith("cablebend ")
 
 
+@pytest.mark.parametrize(
+    "args",
+    [["ei", "cardinal", "--points", "2", "-q"], ["ei", "--help"], ["ei"], ["show", "nope"], ["nope"], ["--help"]],
+)
+def test_entry_point_builds_only_the_named_command(
+    args: list[str], monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """cli.run (the console script) builds only the command named first, else all of them;
+    output and exit code are those of the whole app, and the app keeps all its commands."""
+    import typer.main
+
+    from cablebend import cli
+
+    built: list[str] = []
+    original = typer.main.get_command_from_info
+
+    def spy(**kwargs: typer.models.CommandInfo) -> object:
+        built.append(getattr(kwargs["command_info"].callback, "__name__", ""))
+        return original(**kwargs)  # type: ignore[arg-type]
+
+    with pytest.raises(SystemExit) as whole:
+        cli.app(args=args, prog_name="cablebend")  # every command built
+    expected = capsys.readouterr()
+    monkeypatch.setattr(typer.main, "get_command_from_info", spy)
+    with pytest.raises(SystemExit) as done:
+        cli.run(args)
+    got = capsys.readouterr()
+    assert len(cli.app.registered_commands) == 11
+    everything = [getattr(info.callback, "__name__", "") for info in cli.app.registered_commands]
+    assert built == ([args[0]] if args[0] in everything else everything)
+    assert done.value.code == whole.value.code
+    assert (got.out, got.err) == (expected.out, expected.err)
+
+
 def test_shipped_conductor_resolves_from_any_directory(tmp_path: Path) -> None:
     """The installed package finds its conductors outside the source tree."""
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}

@@ -188,6 +188,14 @@ def test_an_unstabilised_or_energy_creating_cycle_is_an_analysis_failure() -> No
     drift = SimpleNamespace(force=path.force, deflection=path.force * 1e-3 + np.linspace(0, 1e-6, path.force.size))
     with pytest.raises(AnalysisError, match="not stabilised"):
         check_cycle(drift, path, 1e-3)
+    # w = c F + e sgn(dF/dt): a closed, odd-symmetric loop of area -4 e F_peak (energy created).
+    sense = np.sign(np.diff(np.concatenate([[0.0], path.force])))
+    creating = SimpleNamespace(force=path.force, deflection=path.force * 1e-3 + 1e-5 * sense)
+    with pytest.raises(AnalysisError, match="dissipative"):
+        check_cycle(creating, path, 1e-3)
+    # The same with e = 1e-11 (area -4e-11 J) is at the level to which a cycle closes (1e-6 of
+    # F_peak w_peak = 1e-9 J): a linear beam's rounding, accepted.
+    check_cycle(SimpleNamespace(force=path.force, deflection=path.force * 1e-3 + 1e-11 * sense), path, 1e-3)
 
 
 # ------------------------------------------------------------ the Masing sweep (range rule)
