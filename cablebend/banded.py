@@ -24,10 +24,10 @@ from cablebend.geometry import FloatArray
 #: Half-bandwidth of the beam's stiffness [-].
 KD = 3
 #: Up to this many unknowns the pure-Python factor and solve run. Measured (this machine,
-#: benchmarks/bench_banded.py): about 5 us per unknown against scipy's ~2 us per call plus a
-#: 60-100 us call overhead, i.e. 0.2 ms against 0.1 ms at 42 unknowns (the default 20
-#: elements) and 0.6 ms at 128; a default run factors about 200 times, so up to 128 unknowns
-#: the Python path costs less than scipy.linalg's import.
+#: benchmarks/bench_banded.py part 1b, another job on the other core): factor + solve 0.14 ms
+#: against LAPACK's 0.10 ms at 40 unknowns (the default 20 elements) and 0.36 ms against
+#: 0.13 ms at 128; a default run factors about 100 times, so up to 128 unknowns the Python
+#: path costs far less than scipy.linalg's import (0.5 s in the same run).
 SMALL_DOFS = 128
 
 

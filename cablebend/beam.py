@@ -276,6 +276,9 @@ class Beam:
             self._bending_matrix = np.ascontiguousarray((curv * self.weights[:, None]).T[self.free])
             self._geometric_matrix = np.ascontiguousarray(geo[self.free])
         self._fixed: banded.Factor | None = None
+        #: The last consistent-tangent factorisation, (section tangents, factor): reused while
+        #: the tangents are equal (a piecewise-linear law between slip events).
+        self._last_factor: tuple[FloatArray, banded.Factor] | None = None
         #: Banded stiffness at EI_max and its Cholesky factor, computed once (fixed-stiffness
         #: iteration) [N/m].
         #: How often each fallback ran: ``bounded_tangent`` (the consistent tangent made the
@@ -390,11 +393,20 @@ class Beam:
         definite (quadratic convergence; the banded Cholesky is the definiteness test), else of
         the bounded tangent (only the TC paper reading's slip windows need it); None when
         neither factors or the stiffness is not finite (an input far outside the model)."""
-        band = self.band_stiffness(update.tangent)
+        tangent = update.tangent
+        last = self._last_factor
+        if last is not None and np.array_equal(last[0], tangent):
+            # The same section tangents as the last factorisation, hence the same matrix: a
+            # piecewise-linear (StS) increment that converged keeps its tangent into the next
+            # increment (measured: 45 of 117 factorisations saved in one default StS cycle).
+            return last[1]
+        band = self.band_stiffness(tangent)
         if not np.all(np.isfinite(band)):
             return None
         try:
-            return banded.cholesky(band)
+            factor = banded.cholesky(band)
+            self._last_factor = (tangent, factor)
+            return factor
         except np.linalg.LinAlgError:
             self.fallbacks["bounded_tangent"] += 1
             bounded = self._bounded_tangent(update, kappa_c, moment_c, self.curvatures(u))
@@ -442,7 +454,7 @@ class Beam:
         ext[self.load_dof] = force
         free = self.free
         r = self._residual(update.moment, trial_u, ext)
-        norm = float(np.linalg.norm(r))
+        norm = _norm(r)
         for iteration in range(1, (FIXED_ITERATIONS if fixed else MAX_ITERATIONS) + 1):
             if norm <= RESIDUAL_RTOL * scale:
                 return trial_u, update.state, update.moment, iteration - 1, update
@@ -459,7 +471,7 @@ class Beam:
                 cand[free] += step * du
                 cand_update = self.section.update(state, self.curvatures(cand))
                 cand_r = self._residual(cand_update.moment, cand, ext)
-                cand_norm = float(np.linalg.norm(cand_r))
+                cand_norm = _norm(cand_r)
                 if cand_norm < LINE_SEARCH_GROWTH * norm or step < 0.1:
                     break
                 step *= 0.5
@@ -546,7 +558,7 @@ class Beam:
             ext[self.load_dof] = force
             r = self._residual(update.moment, trial_u, ext)
             gap = target - trial_u[dof]
-            norm = float(np.linalg.norm(r))
+            norm = _norm(r)
             if norm <= RESIDUAL_RTOL * scale and abs(gap) <= CORRECTION_RTOL * max(abs(target), 1e-300):
                 return trial_u, update.state, update.moment, iteration - 1, update, force
             factor = self._tangent_factor(update, kappa_c, moment_c, trial_u)
@@ -641,6 +653,12 @@ class Beam:
             full_stick_sections=-1 if getattr(state, "full_stick", None) is None else int(np.sum(state.full_stick)),
             clamp_tensions=np.array(clamp) if len(clamp) == steps else None,
         )
+
+
+def _norm(r: FloatArray) -> float:
+    """Euclidean norm of a residual vector, sqrt(r . r) [N]: what numpy.linalg.norm computes
+    for a real 1-D array (bit-identical), without its dispatch."""
+    return math.sqrt(float(r @ r))
 
 
 class _NoConvergenceError(Exception):

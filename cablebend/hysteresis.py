@@ -515,12 +515,9 @@ class HysteresisLaw:
         previous = np.ones(n, dtype=bool) if state.full_stick is None else state.full_stick
         linear = previous & (np.abs(k1) < self.stick_limit)
         if np.count_nonzero(linear) * 2 < n:  # mostly slipping: full arrays beat gathering rows
-            trial = state.delta
-            if previous.any():  # full stick so far: Delta T = S kappa exactly (rows, not np.where)
-                rows = np.flatnonzero(previous)
-                trial = trial.copy()
-                trial[rows] = self.stick[None, :] * state.kappa[rows, None]
-            delta, slope = _return_map(trial + self.stick[None, :] * dk[:, None], self.stick, self.up, self.down)
+            # A section in full stick so far holds Delta T = S kappa to rounding already (set by
+            # either path), so the committed Delta T is the start for every section.
+            delta, slope = _return_map(state.delta + self.stick[None, :] * dk[:, None], self.stick, self.up, self.down)
             moment = self.ei_min * k1 + delta @ self.lever
             tangent = self.ei_min + slope @ self.lever
             return SectionUpdate(moment, tangent, _evolve(state, kappa=k1, delta=delta, direction=direction,

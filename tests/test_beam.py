@@ -229,6 +229,41 @@ def test_small_mesh_dense_operators_equal_the_element_wise_forms(span: float | N
     assert constant_beam(1800.07, TENSION, 1.0, elements=DENSE_ELEMENTS + 1)._curvature_matrix is None
 
 
+@pytest.mark.parametrize("model", ["sts", "tc"])
+def test_reusing_the_last_factor_changes_no_answer(model: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Equal section tangents give the same stiffness, so the last factorisation is reused:
+    StS (piecewise linear) saves a share of them in a cycle into slip, TC (smooth) none; the
+    deflections are bit-identical to refactoring every iteration."""
+    from cablebend import banded
+
+    path = load_path(slip_force(), 1, 10)
+    calls = [0]
+    original = banded.cholesky
+
+    def counted(ab: np.ndarray) -> banded.Factor:
+        calls[0] += 1
+        return original(ab)
+
+    monkeypatch.setattr(banded, "cholesky", counted)
+    reused = hysteretic_beam(model).run(path.force)
+    reused_calls, calls[0] = calls[0], 0
+    fresh_beam = hysteretic_beam(model)
+    plain = Beam._tangent_factor
+
+    def never_reuse(self: Beam, *args: object) -> banded.Factor | None:
+        self._last_factor = None
+        return plain(self, *args)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(Beam, "_tangent_factor", never_reuse)
+    fresh = fresh_beam.run(path.force)
+    assert np.array_equal(reused.deflection, fresh.deflection)
+    assert np.array_equal(reused.iterations, fresh.iterations)
+    if model == "sts":
+        assert reused_calls < 0.8 * calls[0]
+    else:
+        assert reused_calls == calls[0]
+
+
 @pytest.mark.parametrize("elements", [1024, 10000])
 def test_fine_meshes_run_and_match_the_closed_form(elements: int) -> None:
     """Issue 10: --elements 1024 overflowed (g**elements); 10 000 elements must run. Closed form
