@@ -405,7 +405,7 @@ class Beam:
             return None
         try:
             factor = banded.cholesky(band)
-            self._last_factor = (tangent, factor)
+            self._last_factor = (np.array(tangent, dtype=np.float64), factor)  # a copy: never aliased
             return factor
         except np.linalg.LinAlgError:
             self.fallbacks["bounded_tangent"] += 1
