@@ -1163,10 +1163,10 @@ def run(argv: list[str] | None = None) -> None:
     """
     import os
 
-    args = sys.argv[1:] if argv is None else argv
-    commands = app.registered_commands
     from typer.main import get_command_name
 
+    args = sys.argv[1:] if argv is None else argv
+    commands = app.registered_commands
     names = {info.name or get_command_name(getattr(info.callback, "__name__", "")): info for info in commands}
     chosen = names.get(args[0]) if args else None
     completing = any(key.startswith("_") and key.endswith("_COMPLETE") for key in os.environ)

@@ -527,7 +527,7 @@ class HysteresisLaw:
         tangent = np.full(n, self.law.ei_max)
         rows = np.flatnonzero(~linear)
         if rows.size:
-            start = np.where(previous[rows, None], self.stick[None, :] * state.kappa[rows, None], state.delta[rows])
+            start = state.delta[rows]  # Delta T = S kappa to rounding where still in full stick, as above
             clipped, slope = _return_map(start + self.stick[None, :] * dk[rows, None], self.stick, self.up, self.down)
             delta[rows] = clipped
             moment[rows] = self.ei_min * k1[rows] + clipped @ self.lever
