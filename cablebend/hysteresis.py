@@ -134,6 +134,14 @@ def _return_map(
     return np.minimum(np.maximum(trial, low), up), stick * ((trial < up) & (trial > low))
 
 
+def _columns(index: IntArray) -> IntArray | slice:
+    """``index`` (increasing column numbers) as a slice when it is a contiguous range: selecting
+    columns by a slice is a view, by an index array a gather (issue 10)."""
+    if index.size and index[-1] - index[0] + 1 == index.size:
+        return slice(int(index[0]), int(index[-1]) + 1)
+    return index
+
+
 def _evolve(state: SectionState, **changes: object) -> SectionState:
     """``dataclasses.replace`` for the hot path: a copy of ``state`` with ``changes``, without
     replace's per-field introspection (SectionState has no __post_init__ or validation)."""
@@ -175,7 +183,10 @@ class HysteresisLaw:
         compliant = wires.compliant if law.model == "tc" else np.zeros_like(wires.compliant)
         self.compliant = compliant
         self.plain = ~compliant
-        self._plain_cols = np.flatnonzero(self.plain)
+        #: Column selections of the plain and compliant wires: slices where the columns are
+        #: contiguous (the usual layer order: a view, not a gather, on the hot path).
+        self._plain_cols = _columns(np.flatnonzero(self.plain))
+        self._plain_count = int(np.count_nonzero(self.plain))
         stick_abs = np.abs(wires.stick)
         with np.errstate(invalid="ignore"):
             up_first = np.where(stick_abs > 0.0, stick_abs * wires.onset, np.inf)
@@ -191,6 +202,7 @@ class HysteresisLaw:
         self.mu = law.mu
         idx = np.flatnonzero(compliant)
         self.idx = idx
+        self._compliant_cols = _columns(idx)
         self.c_stick = wires.stick[idx]
         self.c_sign = np.sign(wires.stick[idx])
         self.c_grad = wires.gradient[idx]
@@ -249,6 +261,8 @@ class HysteresisLaw:
         self.s_of = np.asarray(of).ravel()
         self.s_sign = sign
         self.s_stick, self.s_up, self.s_down, self.s_c = (np.ascontiguousarray(key[first, i]) for i in range(4))
+        #: 1 for a group that moves with the section, 0 for the inert one (S = 0).
+        self._s_moves = (self.s_stick > 0.0).astype(np.int64)
         # A wire on the neutral axis (S = 0) never moves (d = 0) and has infinite capacities;
         # any finite ones serve (series.step then forms no 0 x inf for it).
         inert = self.s_stick == 0.0
@@ -546,22 +560,23 @@ class HysteresisLaw:
         delta = np.empty((n, self.stick.size))
         slope = np.empty((n, self.stick.size))
         plain = self._plain_cols
-        if plain.size:
+        if self._plain_count:
             stick = self.stick[plain]
             trial = state.delta[:, plain] + stick[None, :] * dk[:, None]
             delta[:, plain], slope[:, plain] = _return_map(trial, stick, self.up[plain], self.down[plain])
-        d_c, s_c, contacts = self._update_series(state, k1, sense, moving)
-        delta[:, self.idx] = d_c
-        slope[:, self.idx] = s_c
+        contacts = self._update_series(state, k1, sense, moving, delta, slope)
         moment = self.ei_min * k1 + delta @ self.lever
         tangent = self.ei_min + slope @ self.lever
         final = _evolve(state, kappa=k1, delta=delta, direction=direction, contacts=contacts)
         return SectionUpdate(moment, tangent, final)
 
     def _update_series(
-        self, state: SectionState, k1: FloatArray, sense: IntArray, moving: np.ndarray
-    ) -> tuple[FloatArray, FloatArray, series.ContactState]:
-        """Compatible TC: series wire–contact elements (series.step); Delta T, slope, contacts.
+        self, state: SectionState, k1: FloatArray, sense: IntArray, moving: np.ndarray, delta: FloatArray,
+        slope: FloatArray,
+    ) -> series.ContactState:  # fmt: skip
+        """Compatible TC: series wire–contact elements (series.step); writes the compliant
+        wires' Delta T and d(Delta T)/dkappa into the columns of ``delta`` and ``slope`` [N],
+        [N m] and returns the trial contact state.
 
         One element per group of wires that share a history (``_group_series``): a group's
         imposed stick increment is t = |S| kappa, so its sense of motion is the section's (0
@@ -571,16 +586,22 @@ class HysteresisLaw:
         """
         contacts = state.contacts
         assert contacts is not None
-        last = np.where(state.direction != 0, state.direction, 1)
-        d_kappa = np.where(moving, sense, last)
-        d = (self.s_stick > 0.0).astype(np.int64)[None, :] * d_kappa[:, None]
-        t1 = np.where(moving[:, None], self.s_stick[None, :] * k1[:, None], contacts.t)
+        if np.count_nonzero(moving) == moving.size:  # the common case: no selections
+            d = self._s_moves[None, :] * sense[:, None]
+            t1 = self.s_stick[None, :] * k1[:, None]
+        else:
+            last = np.where(state.direction != 0, state.direction, 1)
+            d = self._s_moves[None, :] * np.where(moving, sense, last)[:, None]
+            t1 = np.where(moving[:, None], self.s_stick[None, :] * k1[:, None], contacts.t)
         f, rate, trial = series.step(contacts, t1, d, self.s_up, self.s_down, self.s_c)
         keep = ~moving[:, None]
-        if keep.any():
+        if np.count_nonzero(keep):
             trial = series.keep_rows(keep, contacts, trial)
             f = trial.f
-        return f[:, self.s_of] * self.s_sign[None, :], rate[:, self.s_of] * self.c_stick[None, :], trial
+        cols = self._compliant_cols
+        delta[:, cols] = f[:, self.s_of] * self.s_sign[None, :]
+        slope[:, cols] = rate[:, self.s_of] * self.c_stick[None, :]
+        return trial
 
     def _update_contacts(
         self, state: SectionState, k0: FloatArray, k1: FloatArray, sense: IntArray, moving: np.ndarray

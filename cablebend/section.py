@@ -298,6 +298,7 @@ class SectionLaw:
         )
         self._t0 = initial_tensions(cable, self.tension)
         self._weights = friction_weights(cable, opts.pressure_form, opts.interface)
+        self._local = self._local_onsets()
         self.wires = self._build_wires(1.0)
         #: The same wires' constants at -phi: wire j under a curvature -kappa is in the state
         #: of a wire at -phi_j under +kappa (mirror about the bending plane). Used by the
@@ -314,17 +315,37 @@ class SectionLaw:
         cos = np.where(cos < 1e-12, 0.0, cos)
         return ear * np.sin(phi), ear * cos
 
-    def _local_onsets(self, i: int, phi: FloatArray) -> dict[int, FloatArray]:
-        """Local-criterion onsets kappa_s of layers N ... i at the angles ``phi`` [1/m].
+    def _local_onsets(self) -> tuple[dict[int, FloatArray], dict[tuple[int, float], slice]]:
+        """Local-criterion onsets kappa_s of every layer k at the angles of layers 1 ... k [1/m].
 
         Eq. (12) with Eq. (13) tensions; each outer layer k freezes at its own onset at the
-        same angle, evaluated first (outer layers do not feel the inner ones).
+        same angle, evaluated first (outer layers do not feel the inner ones). Layer i's wires
+        need the onsets of layers i ... N at their own angles phi_i (and -phi_i for the mirror):
+        all angles are stacked layer by layer, so the rows of layers 1 ... k are a prefix and
+        one ``first_crossing`` per layer serves every inner layer and both mirrors (N calls
+        instead of N (N + 1); each row is solved on its own, so the values are the same to
+        the bit; issue 10: the law's construction is most of a small ``ei``'s work).
+
+        Returns:
+            onsets: layer k -> onsets at the stacked angles of layers 1 ... k.
+            rows: (layer i, mirror +1 / -1) -> the slice of its wires in the stacked rows.
         """
         n_layers = self.cable.layer_count
         w = self._weights
         t0 = self._t0
+        angles: list[FloatArray] = []
+        rows: dict[tuple[int, float], slice] = {}
+        ends = [0]
+        for i in range(1, n_layers + 1):
+            phi = wire_phases(self.cable.layers[i].wire_count, self.options.phase)
+            start, size = ends[-1], phi.size
+            rows[i, 1.0], rows[i, -1.0] = slice(start, start + size), slice(start + size, start + 2 * size)
+            angles += [phi, -phi]
+            ends.append(start + 2 * size)
+        stacked = np.concatenate(angles) if angles else np.zeros(0)
         onsets: dict[int, FloatArray] = {}
-        for k in range(n_layers, i - 1, -1):
+        for k in range(n_layers, 0, -1):
+            phi = stacked[: ends[k]]
             s_k, g_k = self._layer_constants(k, phi)
             outer = list(range(k + 1, n_layers + 1))
             coef = (
@@ -332,11 +353,11 @@ class SectionLaw:
                 if outer
                 else np.zeros((phi.size, 0))
             )
-            breaks = np.stack([onsets[m] for m in outer], axis=1) if outer else np.zeros((phi.size, 0))
+            breaks = np.stack([onsets[m][: ends[k]] for m in outer], axis=1) if outer else np.zeros((phi.size, 0))
             p0 = float(w[k] @ t0)
             kappa_s = first_crossing(g_k, self.mu, p0, w[k, k] * s_k, coef, breaks)
             onsets[k] = self._tension_guard(kappa_s, float(t0[k]), s_k)
-        return onsets
+        return onsets, rows
 
     @staticmethod
     def _tension_guard(kappa_s: FloatArray, t0: float, stick: FloatArray) -> FloatArray:
@@ -393,7 +414,8 @@ class SectionLaw:
             lay = cable.layers[i]
             phi = mirror * wire_phases(lay.wire_count, self.options.phase)
             s_i, g_i = self._layer_constants(i, phi)
-            local = self._local_onsets(i, phi)
+            table, of_layer = self._local
+            local = {k: table[k][of_layer[i, mirror]] for k in range(i, n_layers + 1)}
             contact = self.contacts[i - 1]
             compliant = self.model == "tc" and not contact.line_contact
             if self.options.slip_criterion == "local":

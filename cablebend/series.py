@@ -43,14 +43,14 @@ from cablebend.geometry import FloatArray
 
 IntArray = np.ndarray
 
-#: Newton iterations of the branch solve, at most; both iterations converge monotonically and
-#: quadratically. Every element takes _LOW_STEPS (in w) or _HIGH_STEPS (in z) steps, which
-#: reach rounding from any start (measured over c in [0, 1e5] and the whole range of tau:
-#: the last step is below 1.2e-10 w, resp. step^2 / z below 3e-22); an element that has not
-#: (outside that range) goes on alone, up to _NEWTON_STEPS.
+#: Newton iterations of the branch solve, at most; both iterations converge quadratically.
+#: Every element takes _LOW_STEPS (in w) or _HIGH_STEPS (in z) steps from the starts below,
+#: which reach the convergence tests _LOW_QUADRATIC / _CONVERGED (measured on a 4001 x 61
+#: grid over c in [0, 1e5] and the whole range of tau; tests/test_admissible.py checks it);
+#: an element that has not (outside that range) goes on alone, up to _NEWTON_STEPS.
 _NEWTON_STEPS = 12
-_LOW_STEPS = 4
-_HIGH_STEPS = 5
+_LOW_STEPS = 3
+_HIGH_STEPS = 2
 #: Newton's error after a step is about (F'' / 2F') times the step squared. In w (x <= 1/2,
 #: z >= 0.79) that factor is at most 1.6, so a step below 1e-8 w leaves an error below
 #: 1.6e-16 w^2, at rounding.
@@ -81,10 +81,11 @@ def solve_branch(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray
 
     * x <= 1/2: in w = 1 - z, F(w) = w ((3 + 2c) - (3 + c) w + w^2) - tau, with
       x = w (3 - 3w + w^2) and g = w (2 - w) free of cancellation at small w. F is increasing
-      and concave on [0, 1], and w_0 = tau / (3 + 2c) has F(w_0) <= 0, so the iterates
-      increase monotonically to the root;
-    * above: in z, z^3 + c z^2 - R, R = 1 + c - tau, from z_0 = min(sqrt(R / c), R^(1/3), 1)
-      >= root; the function is increasing and convex, so the iterates decrease to the root.
+      and concave on [0, 1]: from a start above the root the first step lands below it, then
+      the iterates increase to the root. The start is the inverse series of F (``_solve_low``);
+    * above: in z, z^3 + c z^2 - R, R = 1 + c - tau; the function is increasing and convex, so
+      after at most one step the iterates decrease to the root. The start extrapolates a
+      fixed-point iteration (``_solve_high``).
 
     Newton is invariant under the affine change w = 1 - z: both regimes iterate on the same
     cubic, they differ only in where rounding is small. dx/dtau = 1 / (1 + c g'(x)) with
@@ -98,16 +99,16 @@ def solve_branch(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray
     shape = tau.shape
     tau = np.atleast_1d(tau)  # 0-d: the masked steps need an array
     c = np.asarray(c, dtype=np.float64)
-    if c.shape != tau.shape:  # a full array: the masked steps index it like tau
-        c = c + np.zeros_like(tau)
+    if c.shape != tau.shape:  # the masked steps index it like tau (a read-only view suffices)
+        c = np.broadcast_to(c, tau.shape)
     tau = np.minimum(np.maximum(tau, 0.0), 1.0 + c)
     low = tau <= _X_SWITCH + c * (1.0 - _X_SWITCH ** (2.0 / 3.0))
-    if low.all():
+    if np.count_nonzero(low) == low.size:  # count_nonzero: a third of ndarray.any's cost
         x, slope = _solve_low(tau, c)
     else:
         x = np.empty_like(tau)
         slope = np.empty_like(tau)
-        if low.any():
+        if np.count_nonzero(low):
             x[low], slope[low] = _solve_low(tau[low], c[low])
         high = ~low
         x[high], slope[high] = _solve_high(tau[high], c[high])
@@ -115,10 +116,18 @@ def solve_branch(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray
 
 
 def _solve_low(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """``solve_branch`` for x <= 1/2: Newton in w = 1 - z from the concave side [-]."""
+    """``solve_branch`` for x <= 1/2: Newton in w = 1 - z [-].
+
+    Start: the inverse series of y = w - beta w^2 + gamma w^3 (F / a: y = tau / a, a = 3 + 2c,
+    beta = (3 + c) / a, gamma = 1 / a), w = y + beta y^2 + (2 beta^2 - gamma) y^3 + O(y^4):
+    relative error 4e-9 at y = 1e-3, 3e-4 at 0.04, 2e-2 at the switch (y <= 0.19); three
+    steps reach rounding from it where tau / a (the old start) needed four.
+    """
     a = 3.0 + 2.0 * c
     b = 3.0 + c
-    w = tau / a
+    y = tau / a
+    beta = b / a
+    w = y * (1.0 + y * (beta + y * (2.0 * beta * beta - 1.0 / a)))
 
     def newton(w: FloatArray, tau: FloatArray, a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
         change = (((w - b) * w + a) * w - tau) / ((3.0 * w - 2.0 * b) * w + a)
@@ -130,7 +139,7 @@ def _solve_low(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:
     # the array), so results do not depend on how the curvatures are blocked.
     open_ = np.abs(change) > _LOW_QUADRATIC * w
     for _ in range(_NEWTON_STEPS - _LOW_STEPS):
-        if not open_.any():
+        if not np.count_nonzero(open_):
             break
         w[open_], change = newton(w[open_], tau[open_], a[open_], b[open_])
         open_[open_] = np.abs(change) > _LOW_QUADRATIC * w[open_]
@@ -141,28 +150,39 @@ def _solve_low(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:
 
 
 def _solve_high(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """``solve_branch`` for x > 1/2: Newton in z from the convex side [-]."""
+    """``solve_branch`` for x > 1/2: Newton in z [-].
+
+    Start: the root is the fixed point of z = q(z) = sqrt(R / (c + z)) (the cubic as
+    z^2 (z + c) = R), a map of slope -r, r = z / (2 (c + z)) <= 1/2, at the root. As the root is
+    at most R^(1/3), L = q(R^(1/3)) is below it, U = q(L) above and L2 = q(U) below again; the
+    alternating errors (ratio -r) extrapolate to (L2 + r U) / (1 + r), Aitken's delta-squared
+    on the linearised map. Two steps reach rounding from it (five from min(sqrt(R/c), R^(1/3))).
+    """
     rest = np.maximum(1.0 + c - tau, 0.0)
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # tiny c: rest / c -> inf, then min
-        z = np.minimum(np.minimum(np.where(c > 0.0, np.sqrt(rest / c), np.inf), np.cbrt(rest)), 1.0)
+    # R = 0 (gross slip reached) with c = 0 would be 0 / 0: the floors give 0 / _TINY = 0, so
+    # every quantity below is 0 there with no selection and no np.errstate (issue 10).
+    lower = np.sqrt(rest / np.maximum(c + np.cbrt(rest), _TINY))
+    upper = np.sqrt(rest / np.maximum(c + lower, _TINY))
+    lower = np.sqrt(rest / np.maximum(c + upper, _TINY))
+    r = upper / np.maximum(2.0 * (c + upper), _TINY)
+    z = np.minimum((lower + r * upper) / (1.0 + r), 1.0)
 
-        def newton(z: FloatArray, c: FloatArray, rest: FloatArray) -> tuple[FloatArray, FloatArray]:
-            # deriv = 0 only at z = 0 = rest (gross slip reached), where the numerator is 0 too:
-            # the floor turns 0/0 into a zero step without a separate selection.
-            deriv = (3.0 * z + 2.0 * c) * z
-            change = ((z + c) * z * z - rest) / np.maximum(deriv, _TINY)
-            return np.maximum(z - change, 0.0), change
+    def newton(z: FloatArray, c: FloatArray, rest: FloatArray) -> tuple[FloatArray, FloatArray]:
+        # deriv = 0 only at z = 0 = rest (gross slip reached), where the numerator is 0 too:
+        # the floor turns 0/0 into a zero step without a separate selection.
+        deriv = (3.0 * z + 2.0 * c) * z
+        change = ((z + c) * z * z - rest) / np.maximum(deriv, _TINY)
+        return np.maximum(z - change, 0.0), change
 
-        for _ in range(_HIGH_STEPS):
-            z, change = newton(z, c, rest)
-        open_ = change * change > _CONVERGED * z
-        for _ in range(_NEWTON_STEPS - _HIGH_STEPS):
-            if not open_.any():
-                break
-            z[open_], change = newton(z[open_], c[open_], rest[open_])
-            open_[open_] = change * change > _CONVERGED * z[open_]
-        slope = np.where(z > 0.0, z / (z + (2.0 / 3.0) * c), 0.0)
-    return 1.0 - z * z * z, slope
+    for _ in range(_HIGH_STEPS):
+        z, change = newton(z, c, rest)
+    open_ = change * change > _CONVERGED * z
+    for _ in range(_NEWTON_STEPS - _HIGH_STEPS):
+        if not np.count_nonzero(open_):
+            break
+        z[open_], change = newton(z[open_], c[open_], rest[open_])
+        open_[open_] = change * change > _CONVERGED * z[open_]
+    return 1.0 - z * z * z, z / np.maximum(z + (2.0 / 3.0) * c, _TINY)
 
 
 def tension_span(dt: FloatArray, cap: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -173,7 +193,7 @@ def tension_span(dt: FloatArray, cap: FloatArray, c: FloatArray) -> tuple[FloatA
     """
     cap = np.asarray(cap, dtype=np.float64)
     finite = np.isfinite(cap) & (cap > 0.0)
-    if finite.all():  # the common case: no selections
+    if np.count_nonzero(finite) == finite.size:  # the common case: no selections
         x, dx = solve_branch(dt / cap, c)
         return np.asarray(cap * x, dtype=np.float64), dx
     safe = np.where(finite, cap, 1.0)
@@ -304,7 +324,7 @@ def step(
     slip, slipped = state.slip, state.slipped
     moving = d != 0
     reverse = d * state.last < 0
-    if reverse.any():
+    if np.count_nonzero(reverse):
         # A gross slip reversed: every Jenkins element is at its limit; one reversal point remains.
         from_slip = reverse & (slip != 0)
         # A stuck or micro-slipping element reversed: push the reversal point (Masing memory).
@@ -331,16 +351,18 @@ def step(
     # Masing memory: close every loop the new point passes. At depth 1 the bound is where the
     # branch rejoins the opposite virgin curve (``outer``).
     stored = depth >= 1
-    if stored.any():
+    any_stored = np.count_nonzero(stored) > 0
+    if any_stored:
         for _ in range(stack_f.shape[2] + 1):
             deep = depth >= 2
-            bound = np.where(deep, _take(stack_t, depth - 2), outer) if deep.any() else outer
+            bound = np.where(deep, _take(stack_t, depth - 2), outer) if np.count_nonzero(deep) else outer
             passes = curve & stored & (df_ * (t1 - bound) >= 0.0)
-            if not passes.any():
+            if not np.count_nonzero(passes):
                 break
             depth = np.where(passes, np.where(deep, depth - 2, 0), depth)
             stored = depth >= 1
-    if stored.any():
+            any_stored = np.count_nonzero(stored) > 0
+    if any_stored:
         top = depth - 1
         f_r = np.where(stored, _take(stack_f, top), 0.0)
         t_r = np.where(stored, _take(stack_t, top), 0.0)
@@ -360,11 +382,12 @@ def step(
     held = new_slip | ~curve  # at the limit, sliding, or inert: df/dt = 0
     f_new = np.where(new_slip, limit, np.where(curve, f_curve, state.f))
     slope = np.where(held, 0.0, slope)
+    all_moving = np.count_nonzero(moving) == moving.size  # the common case: no selections
     trial = ContactState(
-        t=np.where(moving, t1, state.t),
+        t=np.array(t1, dtype=np.float64) if all_moving else np.where(moving, t1, state.t),  # a copy either way
         f=f_new,
-        last=np.where(moving, d, state.last),
-        slip=np.where(new_slip, d, np.where(curve, 0, slip)),
+        last=d.copy() if all_moving else np.where(moving, d, state.last),
+        slip=np.where(curve, d * new_slip, slip),  # new_slip lies inside curve
         slipped=slipped | new_slip,
         stack_f=stack_f,
         stack_t=stack_t,

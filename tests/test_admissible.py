@@ -125,6 +125,20 @@ def test_branch_solve_does_not_depend_on_the_other_elements() -> None:
     assert np.array_equal(slope, np.concatenate([a[1] for a in alone]))
 
 
+def test_branch_solve_fixed_steps_reach_the_convergence_tests(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The starts of ``series._solve_low`` / ``_solve_high`` are good enough that the fixed
+    3 (w) / 2 (z) Newton steps already pass the convergence tests over c in [0, 1e5] and the
+    whole range of tau (the grid the step counts were measured on): with no further step
+    allowed the results are the same to the bit, and the element-wise continuation never runs."""
+    c = np.concatenate([[0.0], np.logspace(-6.0, 5.0, 60)])[None, :]
+    tau = np.linspace(0.0, 1.0, 4001)[:, None] * (1.0 + c)
+    c = np.broadcast_to(c, tau.shape)
+    x, slope = series.solve_branch(tau, c)
+    monkeypatch.setattr(series, "_NEWTON_STEPS", 0)  # no element-wise continuation
+    fixed_x, fixed_slope = series.solve_branch(tau, c)
+    assert np.array_equal(x, fixed_x) and np.array_equal(slope, fixed_slope)
+
+
 # ----------------------------------------------------------------- invariants
 def closed_history(corners: list[float]) -> np.ndarray:
     points = np.concatenate([[0.0], corners, [0.0]])

@@ -117,6 +117,36 @@ def test_local_onset_of_outer_layer_matches_closed_form() -> None:
     assert np.allclose(wires.onset[sel], np.minimum(closed, zero_tension), rtol=ROUNDING_RTOL, atol=0.0)
 
 
+@pytest.mark.parametrize("name", ["cardinal", "petunia", "s32"])
+def test_stacked_local_onsets_equal_a_layer_by_layer_evaluation(name: str) -> None:
+    """``SectionLaw._local_onsets`` solves each layer once for the stacked angles of all inner
+    layers and both mirrors; each row is its own crossing, so it must equal, to the bit, the
+    layer-by-layer evaluation of Eq. (12) at one layer's angles (outer layers first)."""
+    from cablebend.geometry import wire_phases
+    from cablebend.section import first_crossing
+
+    law = law_of(name, 0.26, 0.5, model="tc", options=LOCAL_OPTIONS)
+    table, rows = law._local
+    w, t0, n_layers = law._weights, law._t0, law.cable.layer_count
+    for i in range(1, n_layers + 1):
+        for mirror in (1.0, -1.0):
+            phi = mirror * wire_phases(law.cable.layers[i].wire_count, law.options.phase)
+            alone: dict[int, np.ndarray] = {}
+            for k in range(n_layers, i - 1, -1):
+                s_k, g_k = law._layer_constants(k, phi)
+                outer = range(k + 1, n_layers + 1)
+                coef = (
+                    np.zeros((phi.size, 0))
+                    if k == n_layers
+                    else np.stack([w[k, m] * law._layer_constants(m, phi)[0] for m in outer], axis=1)
+                )
+                breaks = np.zeros((phi.size, 0)) if k == n_layers else np.stack([alone[m] for m in outer], axis=1)
+                onset = first_crossing(g_k, law.mu, float(w[k] @ t0), w[k, k] * s_k, coef, breaks)
+                alone[k] = law._tension_guard(onset, float(t0[k]), s_k)
+                assert np.array_equal(table[k][rows[i, mirror]], alone[k])
+    assert np.array_equal(law.wires.onset, np.concatenate([table[i][rows[i, 1.0]] for i in range(1, n_layers + 1)]))
+
+
 def test_cumulative_onset_and_full_slip_match_capstan_closed_forms() -> None:
     """Notes §5: kappa_b = lambda T~ / (E A R cos^2 b); full slip at T~ (e^(lambda pi/2) - 1) / (E A R cos^2 b)."""
     mu = 0.5
