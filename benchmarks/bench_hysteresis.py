@@ -153,6 +153,36 @@ def main() -> None:
               f"of a fused expression over {n} x {contacts} ({one_pass * 1e6:.1f} us each); "
               f"{laws[True][0].s_stick.size} grouped elements; one element per wire {single:.3f} us "
               f"({min(samples[False]):.2f}-{max(samples[False]):.2f}), {single / grouped:.2f}x")  # fmt: skip
+    blocked_against_whole()
+
+
+def blocked_against_whole() -> None:
+    """The TC update in continued motion at SECTIONS sections in row blocks of
+    hysteresis.SERIES_BLOCK (the default) against one whole-array update (the previous path),
+    interleaved in one process; both give the same numbers to the bit (checked here too)."""
+    from cablebend import hysteresis
+
+    default = hysteresis.SERIES_BLOCK
+    setups = {}
+    for block in (default, SECTIONS):
+        hysteresis.SERIES_BLOCK = block
+        setups[block] = continued("tc", SECTIONS)
+    samples: dict[int, list[float]] = {block: [] for block in setups}
+    moments = {}
+    for _ in range(9):
+        for block, (law_c, state_c, target_c) in setups.items():
+            hysteresis.SERIES_BLOCK = block
+            start = time.perf_counter()
+            for _ in range(3):
+                moments[block] = law_c.update(state_c, target_c).moment
+            samples[block].append((time.perf_counter() - start) / 3 / SECTIONS * 1e6)
+    hysteresis.SERIES_BLOCK = default
+    assert np.array_equal(moments[default], moments[SECTIONS])
+    blocked, whole = (statistics.median(samples[b]) for b in (default, SECTIONS))
+    low, high = min(samples[default]), max(samples[default])
+    print(f"TC continued motion, {SECTIONS} sections in blocks of {default}: {blocked:.3f} us per section-update "
+          f"({low:.2f}-{high:.2f}); whole array {whole:.3f} us ({min(samples[SECTIONS]):.2f}-"
+          f"{max(samples[SECTIONS]):.2f}), {whole / blocked:.2f}x; same moments")  # fmt: skip
 
 
 if __name__ == "__main__":

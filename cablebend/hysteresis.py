@@ -55,6 +55,10 @@ STACK_DEPTH = 8
 #: The same for the series elements of the compatible TC: a symmetric cycle needs 2; nested
 #: loops grow it (a reversal copies the stack, so a shallow one is cheaper).
 SERIES_STACK_DEPTH = 2
+#: Sections per block of a large compatible-TC update: a block's (rows x contacts) temporaries
+#: (512 x 28 doubles, 115 kB each) stay in cache. Measured at 10 000 x 61 (series.step alone):
+#: 8.2 us per section whole, 5.1 at 512 rows, 5.6 at 256 and 1024, 7.4 at 128 (issue 10).
+SERIES_BLOCK = 512
 #: Relative rounding floor of a loop-area sum (1600 terms of ~1e-16 relative error each,
 #: with a wide margin): smaller |energies| are elastic loops, reported as 0 [-].
 ENERGY_ROUNDING = 1e-11
@@ -86,7 +90,9 @@ class SectionState:
         depth: Number of reversal points in use (n, C).
         full_stick: StS sections that have never left full stick (n,) bool; they are
             evaluated by the closed-form linear law M = EI_max kappa. None: all True.
-        contacts: Series-element state of the compliant wires (compatible TC), else None.
+        contacts: Series-element state of the compliant wires (compatible TC), else None; for
+            more than 2 x SERIES_BLOCK sections after the first update, a tuple of the states
+            of consecutive row blocks of SERIES_BLOCK sections (``series.stack_rows`` joins them).
     """
 
     kappa: FloatArray
@@ -104,7 +110,7 @@ class SectionState:
     stack_h: FloatArray
     depth: IntArray
     full_stick: np.ndarray | None = None
-    contacts: series.ContactState | None = None
+    contacts: series.ContactState | tuple[series.ContactState, ...] | None = None
 
 
 @dataclass(frozen=True)
@@ -263,6 +269,16 @@ class HysteresisLaw:
         self.s_stick, self.s_up, self.s_down, self.s_c = (np.ascontiguousarray(key[first, i]) for i in range(4))
         #: 1 for a group that moves with the section, 0 for the inert one (S = 0).
         self._s_moves = (self.s_stick > 0.0).astype(np.int64)
+        #: Group -> wire matrices: f @ _s_tension is sgn(S_j) f_(group of j), rate @ _s_slope
+        #: is S_j rate_(group of j). One nonzero per column, so each product is the single
+        #: rounded f sgn(S_j) or rate S_j plus exact zeros: the same values as a gather and a
+        #: multiply, written by one matmul straight into the wires' columns (issue 10: a
+        #: gather, a product and a strided assignment cost 3-4x as much on 512-row blocks).
+        wires = np.arange(self.s_of.size)
+        self._s_tension = np.zeros((self.s_stick.size, self.s_of.size))
+        self._s_tension[self.s_of, wires] = self.s_sign
+        self._s_slope = np.zeros((self.s_stick.size, self.s_of.size))
+        self._s_slope[self.s_of, wires] = self.c_stick
         # A wire on the neutral axis (S = 0) never moves (d = 0) and has infinite capacities;
         # any finite ones serve (series.step then forms no 0 x inf for it).
         inert = self.s_stick == 0.0
@@ -555,28 +571,76 @@ class HysteresisLaw:
     ) -> SectionUpdate:  # fmt: skip
         """Compatible TC update: the plain wires' elastic-perfectly-plastic return map on their
         own columns, the compliant ones' series elements (``_update_series``); lean by
-        construction (issue 10: one pass per quantity, no whole-width selections)."""
+        construction (issue 10: one pass per quantity, no whole-width selections).
+
+        More than 2 x SERIES_BLOCK sections run in blocks of SERIES_BLOCK rows, so that the
+        temporaries stay in cache: every quantity of a section depends on that section's own
+        values only, so the blocks give the same numbers to the bit (tested). Their contacts
+        stay a tuple of row blocks (``SectionState.contacts``; ``series.stack_rows`` joins
+        them)."""
         n = k1.size
         delta = np.empty((n, self.stick.size))
         slope = np.empty((n, self.stick.size))
+        moment = np.empty(n)
+        tangent = np.empty(n)
+        contacts = state.contacts
+        assert contacts is not None
+        trial: series.ContactState | tuple[series.ContactState, ...]
+        spans = [slice(a, min(a + SERIES_BLOCK, n)) for a in range(0, n, SERIES_BLOCK)] if n > 2 * SERIES_BLOCK else []
+        if isinstance(contacts, tuple) and [b.f.shape[0] for b in contacts] != [r.stop - r.start for r in spans]:
+            contacts = series.stack_rows(contacts)  # blocked by another SERIES_BLOCK
+        if not spans:
+            assert isinstance(contacts, series.ContactState)
+            trial = self._series_rows(state.delta, contacts, state.direction, k1, dk, sense, moving, delta, slope,
+                                      moment, tangent)  # fmt: skip
+        else:
+            # The trial keeps its contacts as the tuple of row blocks (no concatenation: on
+            # 10 000 sections it cost as much as a third of the update); the next update reads
+            # them block by block.
+            blocks = contacts if isinstance(contacts, tuple) else tuple(series.row_block(contacts, r) for r in spans)
+            trial = tuple(
+                self._series_rows(
+                    state.delta[r],
+                    block,
+                    state.direction[r],
+                    k1[r],
+                    dk[r],
+                    sense[r],
+                    moving[r],
+                    delta[r],
+                    slope[r],
+                    moment[r],
+                    tangent[r],
+                )
+                for r, block in zip(spans, blocks, strict=True)
+            )
+        final = _evolve(state, kappa=k1, delta=delta, direction=direction, contacts=trial)
+        return SectionUpdate(moment, tangent, final)
+
+    def _series_rows(
+        self, delta0: FloatArray, contacts: series.ContactState, last: IntArray, k1: FloatArray, dk: FloatArray,
+        sense: IntArray, moving: np.ndarray, delta: FloatArray, slope: FloatArray, moment: FloatArray,
+        tangent: FloatArray,
+    ) -> series.ContactState:  # fmt: skip
+        """``_update_with_series`` for one block of sections: writes Delta T, its slope, M and
+        dM/dkappa into the given rows (views) [N], [N m], [N m], [N m^2]; returns the contacts."""
         plain = self._plain_cols
         if self._plain_count:
             stick = self.stick[plain]
-            trial = state.delta[:, plain] + stick[None, :] * dk[:, None]
+            trial = delta0[:, plain] + stick[None, :] * dk[:, None]
             delta[:, plain], slope[:, plain] = _return_map(trial, stick, self.up[plain], self.down[plain])
-        contacts = self._update_series(state, k1, sense, moving, delta, slope)
-        moment = self.ei_min * k1 + delta @ self.lever
-        tangent = self.ei_min + slope @ self.lever
-        final = _evolve(state, kappa=k1, delta=delta, direction=direction, contacts=contacts)
-        return SectionUpdate(moment, tangent, final)
+        contacts = self._update_series(contacts, last, k1, sense, moving, delta, slope)
+        np.add(self.ei_min * k1, delta @ self.lever, out=moment)
+        np.add(self.ei_min, slope @ self.lever, out=tangent)
+        return contacts
 
     def _update_series(
-        self, state: SectionState, k1: FloatArray, sense: IntArray, moving: np.ndarray, delta: FloatArray,
-        slope: FloatArray,
+        self, contacts: series.ContactState, last: IntArray, k1: FloatArray, sense: IntArray, moving: np.ndarray,
+        delta: FloatArray, slope: FloatArray,
     ) -> series.ContactState:  # fmt: skip
         """Compatible TC: series wire–contact elements (series.step); writes the compliant
         wires' Delta T and d(Delta T)/dkappa into the columns of ``delta`` and ``slope`` [N],
-        [N m] and returns the trial contact state.
+        [N m] and returns the trial contact state. ``last``: each section's committed direction.
 
         One element per group of wires that share a history (``_group_series``): a group's
         imposed stick increment is t = |S| kappa, so its sense of motion is the section's (0
@@ -584,13 +648,11 @@ class HysteresisLaw:
         d(Delta T_j)/dkappa = S_j df/dt. A section that does not move keeps its state and gets
         the tangent of continued motion in its last sense.
         """
-        contacts = state.contacts
-        assert contacts is not None
         if np.count_nonzero(moving) == moving.size:  # the common case: no selections
             d = self._s_moves[None, :] * sense[:, None]
             t1 = self.s_stick[None, :] * k1[:, None]
         else:
-            last = np.where(state.direction != 0, state.direction, 1)
+            last = np.where(last != 0, last, 1)
             d = self._s_moves[None, :] * np.where(moving, sense, last)[:, None]
             t1 = np.where(moving[:, None], self.s_stick[None, :] * k1[:, None], contacts.t)
         f, rate, trial = series.step(contacts, t1, d, self.s_up, self.s_down, self.s_c)
@@ -599,8 +661,12 @@ class HysteresisLaw:
             trial = series.keep_rows(keep, contacts, trial)
             f = trial.f
         cols = self._compliant_cols
-        delta[:, cols] = f[:, self.s_of] * self.s_sign[None, :]
-        slope[:, cols] = rate[:, self.s_of] * self.c_stick[None, :]
+        if isinstance(cols, slice):  # contiguous columns: the products land in place
+            np.matmul(f, self._s_tension, out=delta[:, cols])
+            np.matmul(rate, self._s_slope, out=slope[:, cols])
+        else:
+            delta[:, cols] = f @ self._s_tension
+            slope[:, cols] = rate @ self._s_slope
         return trial
 
     def _update_contacts(

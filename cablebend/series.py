@@ -256,6 +256,27 @@ def keep_rows(keep: np.ndarray, committed: ContactState, trial: ContactState) ->
     return ContactState(**values)
 
 
+def row_block(state: ContactState, rows: slice) -> ContactState:
+    """The elements of the sections ``rows`` (views, not copies)."""
+    return ContactState(**{f.name: getattr(state, f.name)[rows] for f in fields(ContactState)})
+
+
+def stack_rows(parts: tuple[ContactState, ...]) -> ContactState:
+    """Row blocks stacked back into one state, in order; reversal stacks of different depths
+    are padded with zeros (unused slots: only the first ``depth`` are ever read)."""
+    deep = max(p.stack_f.shape[2] for p in parts)
+
+    def pad(stack: FloatArray) -> FloatArray:
+        extra = deep - stack.shape[2]
+        return np.concatenate([stack, np.zeros((*stack.shape[:2], extra))], axis=2) if extra else stack
+
+    stacks = ("stack_f", "stack_t")
+    return ContactState(**{
+        f.name: np.concatenate([pad(getattr(p, f.name)) if f.name in stacks else getattr(p, f.name) for p in parts])
+        for f in fields(ContactState)
+    })  # fmt: skip
+
+
 def rest_state(n: int, c: int, depth: int = 8) -> ContactState:
     """Elements at rest (t = f = 0, virgin)."""
     zeros = np.zeros((n, c))

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -192,6 +194,49 @@ def test_sections_are_independent_when_vectorised(model: str, options: ModelOpti
         alone = run_history(law, path.kappa[:, j : j + 1]).moment[:, 0]
         # Same arithmetic per section; only the BLAS summation order of M may differ.
         assert np.allclose(together[:, j], alone, rtol=0.0, atol=ROUNDING_RTOL * np.abs(alone).max())
+
+
+def test_blocked_compatible_update_equals_the_whole_array_to_the_bit(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Large compatible-TC updates run in row blocks of SERIES_BLOCK sections and keep the
+    contacts as a tuple of blocks (``HysteresisLaw._update_with_series``); each section's
+    arithmetic is its own, so moments, tangents, tensions and the contact states must equal
+    those of one whole-array update to the bit, on a history whose nested reversals grow the
+    reversal stacks of some blocks only (blocks of 8, 8 and 5 sections here)."""
+    from cablebend import hysteresis as module
+    from cablebend import series
+
+    law = hysteresis(options=ModelOptions())
+    n = 21
+    rng = np.random.default_rng(3)
+    turns = rng.uniform(-1.0, 1.0, (9, n)) * np.geomspace(1e-3, 0.3, n)[None, :]
+    turns[:, :8] *= np.linspace(1.0, 0.2, 9)[:, None]  # the first block: shrinking nested loops
+    kappa = np.concatenate([np.linspace(a, b, 7)[1:] for a, b in itertools.pairwise(turns)])
+
+    def follow(block: int) -> list[module.SectionUpdate]:
+        monkeypatch.setattr(module, "SERIES_BLOCK", block)
+        state, out = law.initial_state(n), []
+        for k in kappa:
+            out.append(law.update(state, k))
+            state = out[-1].state
+        return out
+
+    whole, blocked = follow(10**6), follow(8)
+    assert isinstance(blocked[-1].state.contacts, tuple) and len(blocked[-1].state.contacts) == 3
+    depths = {b.stack_f.shape[2] for b in blocked[-1].state.contacts}
+    assert len(depths) > 1, "the history must grow the stacks of some blocks only"
+    for a, b in zip(whole, blocked, strict=True):
+        assert np.array_equal(a.moment, b.moment) and np.array_equal(a.tangent, b.tangent)
+        assert np.array_equal(a.state.delta, b.state.delta)
+    joined, alone = series.stack_rows(blocked[-1].state.contacts), whole[-1].state.contacts
+    assert isinstance(alone, series.ContactState)
+    for name in ("t", "f", "last", "slip", "slipped", "depth", "outer"):
+        assert np.array_equal(getattr(joined, name), getattr(alone, name)), name
+    for name in ("stack_f", "stack_t"):
+        a, b = getattr(alone, name), getattr(joined, name)
+        used = min(a.shape[2], b.shape[2])
+        assert (
+            np.array_equal(a[:, :, :used], b[:, :, :used]) and not np.any(a[:, :, used:]) and not np.any(b[:, :, used:])
+        )
 
 
 def test_frictionless_section_is_linear_ei_min() -> None:
