@@ -4,9 +4,10 @@ Part 1: one Newton iteration's linear algebra (assembly, Cholesky as the definit
 solve) with the dense free-dof matrix (the previous method: ``np.linalg.cholesky`` then
 ``np.linalg.solve``) against the banded one (``Beam.band_stiffness``, LAPACK ``pbtrf/pbtrs``
 through scipy), at 80 ... 1000 elements, median of 7 interleaved runs each; both solutions
-are checked equal. Part 1b: at beam size (10 ... 64 elements) the pure-Python band Cholesky
-of ``cablebend.banded`` against the same LAPACK call, and what it saves: the import of
-scipy.linalg, timed in subprocesses against ``python -c "import numpy"``. Part 2: ``deflect``
+are checked equal. Part 1b: at beam size (10 ... 64 elements) ``cablebend.banded``'s paths,
+numpy's bundled LAPACK through ctypes (the default where numpy has it) and the pure-Python
+band Cholesky (its fallback), against the same LAPACK call through scipy, and what the first
+two save: the import of scipy.linalg, timed in subprocesses against ``python -c "import numpy"``. Part 2: ``deflect``
 StS (Cardinal 26 % RTS, L = 1 m, 10 steps, a load into slip) at 20 ... 1000 elements, and the
 fitted growth exponent.
 
@@ -70,23 +71,34 @@ def small() -> None:
 
     from cablebend import banded
 
-    print("\nelements | unknowns | Python factor+solve [us] | LAPACK (scipy) [us] | agree to")
+    print("\nelements | unknowns | numpy's LAPACK [us] | pure Python [us] | LAPACK (scipy) [us] | agree to")
+    native = banded._numpy_lapack()
     for elements in (10, 20, 40, 64):
         beam, tangent, rhs = system(elements)
         band = beam.band_stiffness(tangent)
-        times: dict[str, list[float]] = {"python": [], "lapack": []}
+        times: dict[str, list[float]] = {"native": [], "python": [], "lapack": []}
         for _ in range(7):
+            if native is not None:
+                start = time.perf_counter()
+                for _ in range(20):
+                    xn = banded.solve(banded.cholesky(band), rhs)
+                times["native"].append((time.perf_counter() - start) / 20)
+            banded._LAPACK[:] = [None]  # the pure-Python path
             start = time.perf_counter()
             for _ in range(20):
                 xp = banded.solve(banded.cholesky(band), rhs)
             times["python"].append((time.perf_counter() - start) / 20)
+            banded._LAPACK[:] = [native]
             start = time.perf_counter()
             for _ in range(20):
                 xl = cho_solve_banded((cholesky_banded(band), False), rhs)
             times["lapack"].append((time.perf_counter() - start) / 20)
+        tn = statistics.median(times["native"]) * 1e6 if native is not None else math.nan
         tp, tl = statistics.median(times["python"]), statistics.median(times["lapack"])
-        print(f"{elements:8d} | {beam.free.size:8d} | {tp * 1e6:24.0f} | {tl * 1e6:19.0f} | "
-              f"{np.max(np.abs(xp - xl)) / np.max(np.abs(xl)):.1e}")  # fmt: skip
+        agree = np.max(np.abs(xp - xl)) / np.max(np.abs(xl))
+        if native is not None:
+            agree = max(agree, np.max(np.abs(xn - xl)) / np.max(np.abs(xl)))
+        print(f"{elements:8d} | {beam.free.size:8d} | {tn:19.0f} | {tp * 1e6:16.0f} | {tl * 1e6:19.0f} | {agree:.1e}")
     runs: dict[str, list[float]] = {"numpy": [], "numpy+scipy.linalg": []}
     for _ in range(5):
         for name, code in (("numpy", "import numpy"), ("numpy+scipy.linalg", "import numpy, scipy.linalg")):

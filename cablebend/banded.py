@@ -6,16 +6,28 @@ for max(0, j - kd) <= i <= j (``dpbtrf``, Golub & Van Loan, *Matrix Computations
 Algorithm 4.3.5, band Cholesky, O(n kd^2)). The factorisation doubles as the definiteness test:
 a pivot that is not positive raises ``numpy.linalg.LinAlgError``.
 
-No more machinery than a mesh needs: up to SMALL_DOFS unknowns the factor and the solve run as
-plain Python loops over floats (a few microseconds per row), so a beam run does not import
-scipy.linalg, whose import costs about 0.35 s on this machine, more than a whole default TC
-cycle's algebra; above it, LAPACK through scipy (imported then). Both give the same factor
-to rounding (tested against scipy and a dense solve, benchmarks/bench_banded.py).
+Three paths, the first available one taken, chosen once per process (results agree to
+rounding between them; tested against scipy and a dense solve, benchmarks/bench_banded.py):
+
+1. **numpy's own LAPACK.** numpy's wheels bundle OpenBLAS with LAPACKE (``numpy.libs`` /
+   ``numpy/.dylibs``); ``dpbtrf`` / ``dpbtrs`` are called from it through ctypes, for any n:
+   no scipy import (0.39-0.45 s on this machine) and no Python loop (factor + solve at 40
+   unknowns 57 us against the Python path's 78 us, at 128 unknowns 79 against 223 us;
+   benchmarks/bench_banded.py part 1b, another job on the other core). Found by the library's file name
+   and the LAPACKE symbol names of the numpy wheels (ILP64 ``scipy_LAPACKE_dpbtrf64_`` and
+   older spellings); a numpy built against another BLAS has none, and path 2 serves.
+2. **Pure Python** up to SMALL_DOFS unknowns: the factor and the solve as plain loops over
+   floats (a few microseconds per row), so a small beam still does not import scipy.linalg.
+3. **LAPACK through scipy** above SMALL_DOFS (imported then).
 """
 
 from __future__ import annotations
 
+import ctypes
+import glob
 import math
+import os
+from typing import Any
 
 import numpy as np
 
@@ -34,16 +46,20 @@ SMALL_DOFS = 128
 class Factor:
     """Upper Cholesky factor U (K = U^T U) of a banded SPD matrix, from ``cholesky``.
 
-    Small systems keep the four band rows as lists, (a_j, b_j, c_j, d_j) = (U[j-3, j],
-    U[j-2, j], U[j-1, j], U[j, j]), which the pure-Python solve reads without conversion;
-    large ones LAPACK's band array.
+    Small systems on the Python path keep the four band rows as lists, (a_j, b_j, c_j, d_j) =
+    (U[j-3, j], U[j-2, j], U[j-1, j], U[j, j]), which the pure-Python solve reads without
+    conversion; the LAPACK paths LAPACK's band array (``native``: column-major, from numpy's
+    own LAPACK, solved by it too).
     """
 
-    __slots__ = ("_back", "_band", "_cols")
+    __slots__ = ("_back", "_band", "_cols", "_native")
 
-    def __init__(self, band: FloatArray | None = None, cols: tuple[list[float], ...] | None = None) -> None:
+    def __init__(
+        self, band: FloatArray | None = None, cols: tuple[list[float], ...] | None = None, native: bool = False
+    ) -> None:
         self._band = band
         self._cols = cols
+        self._native = native
         #: Back substitution's row coefficients U[i, i+1], U[i, i+2], U[i, i+3] (0 past the end).
         self._back: tuple[list[float], list[float], list[float]] | None = None
         if cols is not None:
@@ -79,15 +95,18 @@ def cholesky(ab: FloatArray) -> Factor:
     n = ab.shape[1]
     if n == 0:
         return Factor(cols=([], [], [], []))
+    lapack = _numpy_lapack()
+    if lapack is not None:
+        band = np.array(ab, dtype=np.float64, order="F")  # column-major: LAPACK's ab(KD+1, n)
+        info = lapack.pbtrf(_COL_MAJOR, b"U", n, KD, band.ctypes.data, KD + 1)
+        if info:  # info > 0: the leading minor of that order is not positive definite
+            raise np.linalg.LinAlgError(f"{info}-th leading minor not positive definite")
+        return _finite(Factor(band=band, native=True))
     if n > SMALL_DOFS:
         from scipy.linalg import cholesky_banded
 
         factor = np.array(cholesky_banded(ab, lower=False, check_finite=False), dtype=np.float64)
-        for j in range(KD):  # the unused corner, which LAPACK leaves as it was
-            factor[: KD - j, j] = 0.0
-        if not np.all(np.isfinite(factor)):  # LAPACK lets NaN and inf through: as the Python path
-            raise np.linalg.LinAlgError("the matrix is not finite")
-        return Factor(band=factor)
+        return _finite(Factor(band=factor))
     k0, k1, k2, k3 = ab.tolist()  # k_r[j] = K[j - KD + r, j]
     for r, row in enumerate((k0, k1, k2)):  # the unused corner: K[i, j] with i < 0
         row[: KD - r] = [0.0] * min(KD - r, n)
@@ -124,6 +143,14 @@ def solve(factor: Factor, rhs: FloatArray) -> FloatArray:
     ``rhs`` is one vector (n,), the beam's residual. Forward: y_j = (rhs_j - a_j y_(j-3) -
     b_j y_(j-2) - c_j y_(j-1)) / d_j; back: x_i = (y_i - U[i, i+1] x_(i+1) - U[i, i+2] x_(i+2)
     - U[i, i+3] x_(i+3)) / d_i."""
+    if factor._native:
+        assert factor._band is not None
+        lapack = _numpy_lapack()
+        assert lapack is not None
+        n = factor._band.shape[1]
+        x = np.array(rhs, dtype=np.float64)  # overwritten by the solution
+        lapack.pbtrs(_COL_MAJOR, b"U", n, KD, 1, factor._band.ctypes.data, KD + 1, x.ctypes.data, n)
+        return x
     if factor._cols is None or factor._back is None:
         from scipy.linalg import cho_solve_banded
 
@@ -142,3 +169,64 @@ def solve(factor: Factor, rhs: FloatArray) -> FloatArray:
         y[i] = v
         x3, x2, x1 = x2, x1, v
     return np.array(y, dtype=np.float64)
+
+
+def _finite(factor: Factor) -> Factor:
+    """A LAPACK factor with its unused corner zeroed (LAPACK leaves it as it was), refused if
+    not finite (LAPACK lets NaN and inf through; the Python path refuses them as a pivot)."""
+    band = factor._band
+    assert band is not None
+    for j in range(min(KD, band.shape[1])):
+        band[: KD - j, j] = 0.0
+    if not np.all(np.isfinite(band)):
+        raise np.linalg.LinAlgError("the matrix is not finite")
+    return factor
+
+
+#: LAPACKE's matrix layout code for column-major arrays.
+_COL_MAJOR = 102
+#: LAPACKE band routines of numpy's bundled OpenBLAS (ILP64 first), with their integer type.
+_SYMBOLS = (
+    ("scipy_LAPACKE_dpbtrf64_", "scipy_LAPACKE_dpbtrs64_", ctypes.c_int64),
+    ("LAPACKE_dpbtrf64_", "LAPACKE_dpbtrs64_", ctypes.c_int64),
+    ("scipy_LAPACKE_dpbtrf", "scipy_LAPACKE_dpbtrs", ctypes.c_int32),
+    ("LAPACKE_dpbtrf", "LAPACKE_dpbtrs", ctypes.c_int32),
+)
+
+
+class _Lapack:
+    """dpbtrf / dpbtrs of one loaded library, argument types declared."""
+
+    def __init__(self, trf: Any, trs: Any, integer: Any) -> None:
+        trf.restype = integer
+        trf.argtypes = [ctypes.c_int, ctypes.c_char, integer, integer, ctypes.c_void_p, integer]
+        trs.restype = integer
+        trs.argtypes = [ctypes.c_int, ctypes.c_char, integer, integer, integer, ctypes.c_void_p, integer,
+                        ctypes.c_void_p, integer]  # fmt: skip
+        self.pbtrf, self.pbtrs = trf, trs
+
+
+_LAPACK: list[_Lapack | None] = []  # [] before the first look, then [found or None]
+
+
+def _numpy_lapack() -> _Lapack | None:
+    """The band routines of the LAPACK that numpy itself ships and has loaded, or None."""
+    if not _LAPACK:
+        _LAPACK.append(_find_numpy_lapack())
+    return _LAPACK[0]
+
+
+def _find_numpy_lapack() -> _Lapack | None:
+    root = os.path.dirname(np.__file__)
+    paths = sorted(
+        glob.glob(os.path.join(root + ".libs", "*openblas*")) + glob.glob(os.path.join(root, ".dylibs", "*openblas*"))
+    )
+    for path in paths:
+        try:
+            lib = ctypes.CDLL(path)
+        except OSError:
+            continue
+        for trf, trs, integer in _SYMBOLS:
+            if hasattr(lib, trf) and hasattr(lib, trs):
+                return _Lapack(getattr(lib, trf), getattr(lib, trs), integer)
+    return None

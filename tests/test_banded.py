@@ -34,6 +34,19 @@ def random_spd(n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
     return dense, ab
 
 
+@pytest.fixture(params=["numpy-lapack", "python-or-scipy"])
+def path(request: pytest.FixtureRequest, monkeypatch: pytest.MonkeyPatch) -> str:
+    """Both paths: numpy's bundled LAPACK (skipped where numpy has none) and the fallback (the
+    pure-Python loops up to SMALL_DOFS, scipy above)."""
+    if request.param == "numpy-lapack":
+        if banded._numpy_lapack() is None:
+            pytest.skip("this numpy bundles no LAPACKE band routines")
+    else:
+        monkeypatch.setattr(banded, "_LAPACK", [None])
+    return str(request.param)
+
+
+@pytest.mark.usefixtures("path")
 @pytest.mark.parametrize("n", [1, 2, 3, 4, 7, 42, banded.SMALL_DOFS, banded.SMALL_DOFS + 1, 600])
 def test_factor_and_solve_equal_lapack_and_a_dense_solve(n: int) -> None:
     dense, ab = random_spd(n, n)
@@ -48,6 +61,7 @@ def test_factor_and_solve_equal_lapack_and_a_dense_solve(n: int) -> None:
     assert np.allclose(x, cho_solve_banded((reference, False), rhs), rtol=1e-12, atol=0.0)
 
 
+@pytest.mark.usefixtures("path")
 @pytest.mark.parametrize("n", [6, banded.SMALL_DOFS + 5])
 def test_indefinite_and_non_finite_matrices_raise(n: int) -> None:
     _, ab = random_spd(n, 3)
@@ -64,6 +78,24 @@ def test_indefinite_and_non_finite_matrices_raise(n: int) -> None:
     bad[3, 1] = np.inf
     with pytest.raises(np.linalg.LinAlgError):
         banded.cholesky(bad)
+
+
+def test_the_paths_agree_to_rounding(monkeypatch: pytest.MonkeyPatch) -> None:
+    """numpy's LAPACK against the pure-Python loops on the same matrices: the same sums in
+    another order."""
+    if banded._numpy_lapack() is None:
+        pytest.skip("this numpy bundles no LAPACKE band routines")
+    for n in (5, 40, banded.SMALL_DOFS):
+        _, ab = random_spd(n, 11 * n)
+        rhs = np.random.default_rng(n).normal(size=n)
+        native = banded.cholesky(ab)
+        x_native = banded.solve(native, rhs)
+        monkeypatch.setattr(banded, "_LAPACK", [None])
+        python = banded.cholesky(ab)
+        x_python = banded.solve(python, rhs)
+        monkeypatch.undo()
+        assert np.allclose(native.band, python.band, rtol=0.0, atol=FACTOR_RTOL * np.abs(python.band).max())
+        assert np.allclose(x_native, x_python, rtol=1e-12, atol=0.0)
 
 
 def test_empty_matrix_has_an_empty_factor() -> None:
@@ -85,5 +117,20 @@ def test_a_small_beam_does_not_import_scipy() -> None:
         "law = SectionLaw(cable, 0.26 * cable.rated_tensile_strength, 0.5, 'sts')\n"
         "beam = Beam(HysteresisLaw(law), law.tension, make_mesh(1.0, 20, 0.02))\n"
         "beam.run(np.linspace(0.0, 300.0, 5))\n"
+    )
+    assert not imports_module(code, "scipy.linalg")
+
+
+def test_a_large_beam_does_not_import_scipy_where_numpy_bundles_lapack() -> None:
+    """With numpy's own LAPACK (numpy's wheels) no mesh size needs scipy.linalg."""
+    from support import imports_module
+
+    if banded._numpy_lapack() is None:
+        pytest.skip("this numpy bundles no LAPACKE band routines")
+    code = (
+        "from cablebend.beam import Beam, ConstantSection, make_mesh\n"
+        "import numpy as np\n"
+        "beam = Beam(ConstantSection(1800.0), 28000.0, make_mesh(1.0, 200, 0.02))\n"
+        "beam.run(np.linspace(0.0, 300.0, 3))\n"
     )
     assert not imports_module(code, "scipy.linalg")
