@@ -72,7 +72,7 @@ def mindlin_shape(x: FloatArray) -> FloatArray:
         return np.asarray(-np.expm1((2.0 / 3.0) * np.log1p(-np.clip(x, 0.0, 1.0))), dtype=np.float64)
 
 
-def solve_branch(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:
+def solve_branch(tau: FloatArray, c: FloatArray, active: np.ndarray | None = None) -> tuple[FloatArray, FloatArray]:
     """Solve tau = x + c g(x) for the load ratio x in [0, 1]; also dx/dtau [-].
 
     With z = (1 - x)^(1/3) (x = 1 - z^3, g = 1 - z^2, TC paper Eq. (15)) the equation is the
@@ -94,6 +94,9 @@ def solve_branch(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray
     Args:
         tau: Normalised imposed increment (>= 0) [-].
         c: Relief at gross slip per unit capacity (>= 0), broadcastable to tau [-].
+        active: Elements to solve (shape of tau), or None for all; the others are not solved
+            and get x = slope = 0 (the series step's sliding and inert elements, whose result
+            it does not use: a quarter of the beam's elements in a bending test).
     """
     tau = np.asarray(tau, dtype=np.float64)
     shape = tau.shape
@@ -103,15 +106,23 @@ def solve_branch(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray
         c = np.broadcast_to(c, tau.shape)
     tau = np.minimum(np.maximum(tau, 0.0), 1.0 + c)
     low = tau <= _X_SWITCH + c * (1.0 - _X_SWITCH ** (2.0 / 3.0))
-    if np.count_nonzero(low) == low.size:  # count_nonzero: a third of ndarray.any's cost
+    if active is not None and np.count_nonzero(active) == active.size:
+        active = None
+    if active is None and np.count_nonzero(low) == low.size:  # count_nonzero: a third of ndarray.any's cost
         x, slope = _solve_low(tau, c)
     else:
-        x = np.empty_like(tau)
-        slope = np.empty_like(tau)
+        high = ~low
+        if active is None:
+            x, slope = np.empty_like(tau), np.empty_like(tau)
+        else:
+            active = np.atleast_1d(active)
+            x, slope = np.zeros_like(tau), np.zeros_like(tau)
+            low &= active
+            high &= active
         if np.count_nonzero(low):
             x[low], slope[low] = _solve_low(tau[low], c[low])
-        high = ~low
-        x[high], slope[high] = _solve_high(tau[high], c[high])
+        if np.count_nonzero(high):
+            x[high], slope[high] = _solve_high(tau[high], c[high])
     return x.reshape(shape), slope.reshape(shape)
 
 
@@ -185,19 +196,22 @@ def _solve_high(tau: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]
     return 1.0 - z * z * z, z / np.maximum(z + (2.0 / 3.0) * c, _TINY)
 
 
-def tension_span(dt: FloatArray, cap: FloatArray, c: FloatArray) -> tuple[FloatArray, FloatArray]:
+def tension_span(
+    dt: FloatArray, cap: FloatArray, c: FloatArray, active: np.ndarray | None = None
+) -> tuple[FloatArray, FloatArray]:
     """Force change along a curve of capacity ``cap`` for an imposed change dt >= 0 [N]; d/d(dt).
 
-    f - f_r = cap x(dt / cap) (``solve_branch``); an infinite capacity is the linear limit
-    dt / (1 + 2c/3); a zero capacity carries nothing.
+    f - f_r = cap x(dt / cap) (``solve_branch``; ``active`` as there: other elements are not
+    solved); an infinite capacity is the linear limit dt / (1 + 2c/3); a zero capacity
+    carries nothing.
     """
     cap = np.asarray(cap, dtype=np.float64)
     finite = np.isfinite(cap) & (cap > 0.0)
     if np.count_nonzero(finite) == finite.size:  # the common case: no selections
-        x, dx = solve_branch(dt / cap, c)
+        x, dx = solve_branch(dt / cap, c, active)
         return np.asarray(cap * x, dtype=np.float64), dx
     safe = np.where(finite, cap, 1.0)
-    x, dx = solve_branch(np.where(finite, dt / safe, 0.0), c)
+    x, dx = solve_branch(np.where(finite, dt / safe, 0.0), c, active)
     linear = 1.0 / (1.0 + (2.0 / 3.0) * np.asarray(c))
     span = np.where(finite, safe * x, np.where(np.isinf(cap), dt * linear, 0.0))
     slope = np.where(finite, dx, np.where(np.isinf(cap), linear, 0.0))
@@ -392,7 +406,7 @@ def step(
         f_r = t_r = np.zeros((n, m))
         cap = cap_d
     dt = np.maximum(df_ * (t1 - t_r), 0.0)
-    span, slope = tension_span(dt, cap, c)
+    span, slope = tension_span(dt, cap, c, curve)  # only the elements on a curve: the others hold
     f_curve = f_r + df_ * span
     # Gross slip: on the envelope of an element that has slipped before, or where the curve
     # reaches the capacity of the sense of motion.

@@ -125,6 +125,19 @@ def test_branch_solve_does_not_depend_on_the_other_elements() -> None:
     assert np.array_equal(slope, np.concatenate([a[1] for a in alone]))
 
 
+def test_branch_solve_of_active_elements_only_equals_the_full_solve() -> None:
+    """``solve_branch(..., active)`` solves the active elements exactly as the full solve (to the
+    bit) and leaves the others at 0 (the series step does not use them)."""
+    rng = np.random.default_rng(5)
+    c = rng.uniform(0.0, 2.0, (40, 7))
+    tau = rng.uniform(0.0, 1.05, c.shape) * (1.0 + c)
+    active = rng.random(c.shape) < 0.6
+    x, slope = series.solve_branch(tau, c)
+    xa, slope_a = series.solve_branch(tau, c, active)
+    assert np.array_equal(xa[active], x[active]) and np.array_equal(slope_a[active], slope[active])
+    assert not np.any(xa[~active]) and not np.any(slope_a[~active])
+
+
 def test_branch_solve_fixed_steps_reach_the_convergence_tests(monkeypatch: pytest.MonkeyPatch) -> None:
     """The starts of ``series._solve_low`` / ``_solve_high`` are good enough that the fixed
     3 (w) / 2 (z) Newton steps already pass the convergence tests over c in [0, 1e5] and the
