@@ -48,18 +48,21 @@ class Factor:
 
     Small systems on the Python path keep the four band rows as lists, (a_j, b_j, c_j, d_j) =
     (U[j-3, j], U[j-2, j], U[j-1, j], U[j, j]), which the pure-Python solve reads without
-    conversion; the LAPACK paths LAPACK's band array (``native``: column-major, from numpy's
-    own LAPACK, solved by it too).
+    conversion; the LAPACK paths LAPACK's band array (``lapack``: column-major, from numpy's
+    own LAPACK, which solves with it too).
     """
 
-    __slots__ = ("_back", "_band", "_cols", "_native")
+    __slots__ = ("_back", "_band", "_cols", "_lapack")
 
     def __init__(
-        self, band: FloatArray | None = None, cols: tuple[list[float], ...] | None = None, native: bool = False
+        self,
+        band: FloatArray | None = None,
+        cols: tuple[list[float], ...] | None = None,
+        lapack: _Lapack | None = None,
     ) -> None:
         self._band = band
         self._cols = cols
-        self._native = native
+        self._lapack = lapack
         #: Back substitution's row coefficients U[i, i+1], U[i, i+2], U[i, i+3] (0 past the end).
         self._back: tuple[list[float], list[float], list[float]] | None = None
         if cols is not None:
@@ -101,7 +104,7 @@ def cholesky(ab: FloatArray) -> Factor:
         info = lapack.pbtrf(_COL_MAJOR, b"U", n, KD, band.ctypes.data, KD + 1)
         if info:  # info > 0: the leading minor of that order is not positive definite
             raise np.linalg.LinAlgError(f"{info}-th leading minor not positive definite")
-        return _finite(Factor(band=band, native=True))
+        return _finite(Factor(band=band, lapack=lapack))
     if n > SMALL_DOFS:
         from scipy.linalg import cholesky_banded
 
@@ -143,13 +146,10 @@ def solve(factor: Factor, rhs: FloatArray) -> FloatArray:
     ``rhs`` is one vector (n,), the beam's residual. Forward: y_j = (rhs_j - a_j y_(j-3) -
     b_j y_(j-2) - c_j y_(j-1)) / d_j; back: x_i = (y_i - U[i, i+1] x_(i+1) - U[i, i+2] x_(i+2)
     - U[i, i+3] x_(i+3)) / d_i."""
-    if factor._native:
-        assert factor._band is not None
-        lapack = _numpy_lapack()
-        assert lapack is not None
+    if factor._lapack is not None and factor._band is not None:
         n = factor._band.shape[1]
         x = np.array(rhs, dtype=np.float64)  # overwritten by the solution
-        lapack.pbtrs(_COL_MAJOR, b"U", n, KD, 1, factor._band.ctypes.data, KD + 1, x.ctypes.data, n)
+        factor._lapack.pbtrs(_COL_MAJOR, b"U", n, KD, 1, factor._band.ctypes.data, KD + 1, x.ctypes.data, n)
         return x
     if factor._cols is None or factor._back is None:
         from scipy.linalg import cho_solve_banded

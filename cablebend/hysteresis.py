@@ -585,35 +585,24 @@ class HysteresisLaw:
         tangent = np.empty(n)
         contacts = state.contacts
         assert contacts is not None
-        trial: series.ContactState | tuple[series.ContactState, ...]
+        # One block of all rows, or blocks of SERIES_BLOCK rows; a blocked trial keeps its contacts
+        # as the tuple of row blocks (no concatenation: on 10 000 sections it cost as much as a
+        # third of the update), which the next update reads block by block.
         spans = [slice(a, min(a + SERIES_BLOCK, n)) for a in range(0, n, SERIES_BLOCK)] if n > 2 * SERIES_BLOCK else []
         if isinstance(contacts, tuple) and [b.f.shape[0] for b in contacts] != [r.stop - r.start for r in spans]:
             contacts = series.stack_rows(contacts)  # blocked by another SERIES_BLOCK
-        if not spans:
-            assert isinstance(contacts, series.ContactState)
-            trial = self._series_rows(state.delta, contacts, state.direction, k1, dk, sense, moving, delta, slope,
-                                      moment, tangent)  # fmt: skip
+        if isinstance(contacts, tuple):
+            blocks = contacts
         else:
-            # The trial keeps its contacts as the tuple of row blocks (no concatenation: on
-            # 10 000 sections it cost as much as a third of the update); the next update reads
-            # them block by block.
-            blocks = contacts if isinstance(contacts, tuple) else tuple(series.row_block(contacts, r) for r in spans)
-            trial = tuple(
-                self._series_rows(
-                    state.delta[r],
-                    block,
-                    state.direction[r],
-                    k1[r],
-                    dk[r],
-                    sense[r],
-                    moving[r],
-                    delta[r],
-                    slope[r],
-                    moment[r],
-                    tangent[r],
-                )
-                for r, block in zip(spans, blocks, strict=True)
+            blocks = tuple(series.row_block(contacts, r) for r in spans) if spans else (contacts,)
+        parts = tuple(
+            self._series_rows(
+                state.delta[r], block, state.direction[r], k1[r], dk[r], sense[r], moving[r], delta[r], slope[r],
+                moment[r], tangent[r],
             )
+            for r, block in zip(spans or [slice(None)], blocks, strict=True)
+        )  # fmt: skip
+        trial = parts if spans else parts[0]
         final = _evolve(state, kappa=k1, delta=delta, direction=direction, contacts=trial)
         return SectionUpdate(moment, tangent, final)
 
