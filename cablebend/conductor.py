@@ -342,7 +342,7 @@ def check_construction(conductor: Conductor) -> None:
       angle from a lay length or ratio in [1, 45) deg;
     - a user lay radius not below the touching radius R_{i-1} + (d_{i-1} + d_i)/2;
     - n_i wires of diameter d_i fit on radius R_i: 2 R_i sin(pi/n_i) >= d_i (planar chord
-      test, relative slack FIT_RTOL);
+      test, relative slack FIT_RTOL), reported for the innermost layer that fails it only;
     - adjacent layers of opposite lay direction (reversed lay; same-direction lay is
       outside the model of the TC paper);
     - the RTS a mean wire stress of 10-4000 MPa.
@@ -354,6 +354,10 @@ def check_construction(conductor: Conductor) -> None:
     diameters = [conductor.core.wire_diameter_mm] + [lay.wire_diameter_mm for lay in conductor.layers]
     directions = conductor.lay_directions()
     radius_mm = 0.0
+    # The outer layers' radii are built on the layers inside them: once a layer's wires do not
+    # fit, the layers outside it are not fit-checked (one cause, one line: a core diameter
+    # too small for layer 1 made every layer report it).
+    misfit = False
     for i, lay in enumerate(conductor.layers):
         where = f"layers[{i + 1}]"
         given = [k for k in ("lay_angle_deg", "lay_length_mm", "lay_ratio") if getattr(lay, k) is not None]
@@ -397,7 +401,7 @@ def check_construction(conductor: Conductor) -> None:
                 )
         d = lay.wire_diameter_mm
         max_count = wires_that_fit(d, radius_mm)
-        if lay.wire_count > max_count:
+        if lay.wire_count > max_count and not misfit:
             problems.append(
                 (
                     ("layers", i, "wire_count"),
@@ -406,6 +410,7 @@ def check_construction(conductor: Conductor) -> None:
                     f"(allowed range [3, {max_count}])",
                 )
             )
+            misfit = True
         if i > 0 and directions[i] == directions[i - 1]:
             problems.append(
                 (

@@ -205,6 +205,19 @@ def test_property_toml_round_trip_of_generated_conductors(
     assert Conductor.model_validate(tomllib.loads(text)) == desc
 
 
+def test_a_core_too_small_for_layer_1_is_one_problem_not_one_per_layer() -> None:
+    """The outer layers' radii are built on layer 1: a core of 1 mm (Cardinal's is 3.34 mm) makes
+    layer 1's 6 wires misfit, and that one line is the error (the outer layers, which then
+    misfit too, are not reported as four more problems)."""
+    data = cardinal_data()
+    data["core"]["wire_diameter_mm"] = 1.0
+    with pytest.raises(InputError) as raised:
+        parse_conductor(data)
+    lines = raised.value.lines
+    assert len(lines) == 1
+    assert "layers[1].wire_count = 6" in lines[0] and "do not fit" in lines[0]
+
+
 # ------------------------------------------------ issue 12: lay ratio, S/Z, sources, messages
 def test_lay_ratio_gives_the_angle_of_its_definition() -> None:
     """ASTM B232 / IEC 61089: lay ratio = lay length / outer diameter of the layer (2 R + d);
