@@ -6,7 +6,8 @@ Scenes (Cardinal, 26 % RTS, mu = 0.5):
   the largest relative error of the secant EI interpolated (linear in log kappa) from the
   table, against a 3201-point reference, at 1000 check curvatures.
 * ``loop-tc`` / ``loop-sts`` — the stabilised loop at K = 0.03 1/m; knob ``points_per_cycle``;
-  error: relative error of the energy per cycle against 12 800 points.
+  error: relative error of the energy per cycle against 12 800 points (``cycle_energy``: each
+  half cycle one vectorised branch, the sequential history's numbers to rounding).
 * ``deflect-sts`` / ``deflect-tc`` — one cycle of the bending test at L = 1 m, F = 352 N (clamp
   at 5 x first slip); knobs ``elements``, ``grading``, ``steps``, ``newton_rtol`` and the
   model level (``ei-max``, ``ei-min``, ``sts`` against TC); error: the largest relative error of
@@ -29,7 +30,7 @@ import numpy as np
 
 from cablebend.beam import Beam, load_path, loop_area, make_mesh
 from cablebend.conductor import load_conductor
-from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, run_history
+from cablebend.hysteresis import HysteresisLaw, cycle_energy, cycle_path, loop_energy, run_history
 from cablebend.section import SectionLaw, log_grid
 from cablebend.tables import ELEMENTS, POINTS_PER_CYCLE, STEPS, Table, beam_section
 
@@ -93,7 +94,10 @@ def loop_scene(model: str, points: list[int], default: int, reference: int) -> l
         path = cycle_path(amplitude, np.zeros(1), 2, n)
         return float(loop_energy(run_history(hyst, path.kappa), path.closed[-1])[0])
 
-    truth = energy(reference)
+    # The reference is the same loop at ``reference`` points, each half of the cycle one branch
+    # of one vectorised update (equal to the sequential history to rounding, and 20-50x cheaper:
+    # the sequential 12 800-point TC reference was 18 s of a 45 s bench, issue 10).
+    truth = cycle_energy(hyst, float(amplitude[0]), reference)
     runs = []
     for n in points:
         value, elapsed = _timed(lambda n=n: energy(n))  # type: ignore[misc]

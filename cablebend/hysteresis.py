@@ -39,7 +39,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -953,6 +953,67 @@ def loop_energy(history: History, rows: tuple[int, int]) -> FloatArray:
     # Below ENERGY_ROUNDING of the summed |terms| the energy is reported as 0 (never < 0).
     floor = ENERGY_ROUNDING * np.sum(np.abs(terms), axis=0)
     return np.asarray(np.where(np.abs(energy) <= floor, 0.0, energy), dtype=np.float64)
+
+
+def repeat_section(state: SectionState, m: int) -> SectionState:
+    """``m`` copies of the committed state of one section (every per-section array repeated
+    along its first axis)."""
+    contacts = state.contacts
+    if isinstance(contacts, tuple):
+        contacts = series.stack_rows(contacts)
+    if contacts is not None:
+        contacts = series.ContactState(**{
+            f.name: np.repeat(getattr(contacts, f.name), m, axis=0) for f in fields(series.ContactState)
+        })  # fmt: skip
+    copies = {f.name: getattr(state, f.name) for f in fields(SectionState)}
+    copies = {name: None if value is None else np.repeat(value, m, axis=0) for name, value in copies.items()}
+    copies["contacts"] = contacts
+    return SectionState(**copies)
+
+
+def one_step_each(law: HysteresisLaw, state: SectionState, kappa: FloatArray) -> SectionUpdate:
+    """Every curvature of ``kappa`` (m,) reached in one step from the same committed state of
+    one section: M and dM/dkappa at each point of a monotone branch in one vectorised update.
+
+    A step's result does not depend on its length: the path inside it is monotone, and the
+    reversal bookkeeping, the loops it closes, its return to the virgin curve and its slip
+    events are all decided by where the new curvature lies (``series.step``; the paper
+    reading's events are located exactly in the step, ``HysteresisLaw._update_contacts``). So
+    the points of a branch from a committed state are m independent sections of one update,
+    the same numbers to rounding as m sequential updates (tests/test_hysteresis.py) at the
+    cost of one call instead of m (``cycle_energy``, the reference of ``cablebend bench``).
+
+    Args:
+        law: The section law.
+        state: Committed state of one section.
+        kappa: Curvatures (m,), all on one side of the committed curvature [1/m].
+    """
+    kappa = np.asarray(kappa, dtype=np.float64)
+    return law.update(repeat_section(state, kappa.size), kappa)
+
+
+def cycle_energy(law: HysteresisLaw, amplitude: float, points_per_cycle: int) -> float:
+    """``loop_energy`` of cycle 2 of ``cycle_path([K], [0], 2, points_per_cycle)`` without the
+    sequential history: the states at +K and -K are exact after the steps 0 -> K -> -K -> K
+    (and -> -K), and each half of the cycle is one branch from them (``one_step_each``) [J/m].
+
+    The same rows, the same trapezoidal rule and the same rounding floor as ``loop_energy`` on
+    ``run_history``; equal to it to rounding (tests/test_hysteresis.py).
+    """
+    path = cycle_path(np.array([amplitude]), np.zeros(1), 2, points_per_cycle)
+    first, last = path.closed[-1]
+    kappa = path.kappa[first : last + 1, 0]
+    half = (last - first) // 2
+    state = law.initial_state(1)
+    for target in (amplitude, -amplitude):
+        state = law.update(state, np.array([target])).state
+    top = law.update(state, np.array([amplitude]))  # the state at row `first`
+    bottom = law.update(top.state, np.array([-amplitude]))  # at row `first + half`
+    down = one_step_each(law, top.state, kappa[1 : half + 1])
+    up = one_step_each(law, bottom.state, kappa[half + 1 :])
+    moment = np.concatenate([top.moment, down.moment, up.moment])
+    history = History(kappa[:, None], moment[:, None], np.zeros((kappa.size, 1)))
+    return float(loop_energy(history, (0, kappa.size - 1))[0])
 
 
 def masing_departure(law: HysteresisLaw, amplitude: float, points_per_cycle: int = 1600) -> float:

@@ -10,7 +10,15 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from support import LOCAL_OPTIONS, PAPER_OPTIONS, shipped_cable, wire_loop_work
 
-from cablebend.hysteresis import HysteresisLaw, cycle_path, loop_energy, masing_departure, run_history
+from cablebend.hysteresis import (
+    HysteresisLaw,
+    cycle_energy,
+    cycle_path,
+    loop_energy,
+    masing_departure,
+    one_step_each,
+    run_history,
+)
 from cablebend.section import ModelOptions, SectionLaw
 from cablebend.tables import POINTS_PER_CYCLE
 
@@ -108,6 +116,52 @@ def test_results_do_not_depend_on_the_step_size(model: str, options: ModelOption
     m_coarse = run_history(law, coarse.kappa).moment
     m_fine = run_history(law, fine.kappa).moment[::100]
     assert np.allclose(m_coarse, m_fine, rtol=0.0, atol=1e-12 * np.abs(m_fine).max())
+
+
+#: A point reached in one step against the same point after ~100 sequential steps: each exact,
+#: they differ by the rounding the sequential states accumulate (measured on the five models
+#: at K = 1e-4 ... 0.3 1/m: <= 1.1e-15 of the peak moment, 5.1e-16 of EI_max in the tangent,
+#: 3.2e-16 of the summed |terms| in the loop energy), asserted at the step-size test's 1e-12.
+ONE_STEP_ATOL_REL = 1e-12
+
+
+@pytest.mark.parametrize(("model", "options"), MODELS, ids=IDS)
+def test_one_step_each_equals_the_sequential_branch(model: str, options: ModelOptions) -> None:
+    """Each point of a branch reached in one step from the committed reversal state (m sections
+    of one update) has the moment and tangent of the sequential history at that point."""
+    law = hysteresis(model=model, options=options)
+    for amplitude in (0.003, 0.03, 0.3):
+        path = cycle_path(np.array([amplitude]), np.zeros(1), 2, 400)
+        sequential = run_history(law, path.kappa)
+        first, last = path.closed[-1]
+        half = (last - first) // 2
+        reversal = run_history(law, path.kappa[: first + 1]).state
+        assert reversal is not None
+        branch = one_step_each(law, reversal, path.kappa[first + 1 : first + half + 1, 0])
+        peak = np.abs(sequential.moment).max()
+        rows = slice(first + 1, first + half + 1)
+        assert np.allclose(branch.moment, sequential.moment[rows, 0], rtol=0.0, atol=ONE_STEP_ATOL_REL * peak)
+        # The branch ends at -K, the earlier reversal point, where the loop closes and the
+        # tangent of continued motion jumps (a kink): there either side is right, decided by
+        # rounding, so tangents are compared inside the branch.
+        inside = slice(first + 1, first + half)
+        assert np.allclose(branch.tangent[:-1], sequential.tangent[inside, 0], rtol=0.0,
+                           atol=ONE_STEP_ATOL_REL * law.law.ei_max)  # fmt: skip
+
+
+@pytest.mark.parametrize(("model", "options"), MODELS, ids=IDS)
+def test_cycle_energy_by_branches_equals_the_sequential_loop_energy(model: str, options: ModelOptions) -> None:
+    """``cycle_energy`` (the bench's reference) against loop_energy on run_history, same rows."""
+    law = hysteresis(model=model, options=options)
+    for amplitude in (1e-4, 0.003, 0.03, 0.3):
+        path = cycle_path(np.array([amplitude]), np.zeros(1), 2, 400)
+        history = run_history(law, path.kappa)
+        sequential = float(loop_energy(history, path.closed[-1])[0])
+        first, last = path.closed[-1]
+        # The loop sum's own rounding scale: the summed |terms| of the trapezoidal rule.
+        k, m = history.kappa[first : last + 1, 0], history.moment[first : last + 1, 0]
+        scale = float(np.sum(np.abs(np.diff(k) * m[1:])))
+        assert abs(cycle_energy(law, amplitude, 400) - sequential) <= ONE_STEP_ATOL_REL * scale
 
 
 @pytest.mark.parametrize(("model", "options"), MODELS, ids=IDS)
