@@ -59,6 +59,9 @@ SERIES_STACK_DEPTH = 2
 #: (512 x 28 doubles, 115 kB each) stay in cache. Measured at 10 000 x 61 (series.step alone):
 #: 8.2 us per section whole, 5.1 at 512 rows, 5.6 at 256 and 1024, 7.4 at 128 (issue 10).
 SERIES_BLOCK = 512
+#: Sections per update when the points of branches run as sections (``one_step_each``): one
+#: call's state and temporaries stay bounded (about 6 kB per Cardinal TC section: ~25 MB).
+BRANCH_SECTIONS = 4096
 #: Relative rounding floor of a loop-area sum (1600 terms of ~1e-16 relative error each,
 #: with a wide margin): smaller |energies| are elastic loops, reported as 0 [-].
 ENERGY_ROUNDING = 1e-11
@@ -75,7 +78,9 @@ class SectionState:
     Attributes:
         kappa: Curvature of each section (n,) [1/m].
         delta: Tension increment Delta T of every wire (n, W) [N].
-        y: Load ratio of each compliant contact (n, C) [-].
+        y: Load ratio of each compliant contact (n, C) [-]; this and the fields up to ``depth``
+            belong to the TC paper reading (C = 0 for the compatible TC, whose contacts are
+            ``contacts``).
         h: Normalised Mindlin displacement (n, C) [-].
         base: b, the load ratio at the last re-stick (0 before any gross slip) (n, C) [-].
         kappa_ref: Curvature of the last re-stick (0 before any gross slip) (n, C) [1/m].
@@ -329,12 +334,14 @@ class HysteresisLaw:
         return twin
 
     def initial_state(self, sections: int) -> SectionState:
-        """Unbent sections (kappa = 0, all wires at T_0, virgin contacts)."""
-        n, c, w = sections, self.idx.size, self.stick.size
+        """Unbent sections (kappa = 0, all wires at T_0, virgin contacts). The compatible TC
+        keeps its contacts in ``contacts``: its paper-reading contact fields are (n, 0)."""
+        n, w = sections, self.stick.size
+        c = 0 if self.series else self.idx.size
         zeros = np.zeros((n, c))
         return SectionState(
             kappa=np.zeros(n), delta=np.zeros((n, w)), y=zeros, h=zeros, base=zeros, kappa_ref=zeros, offset=zeros,
-            pressure=np.broadcast_to(self._plus[0][None, :], (n, c)).copy(), branch_p=zeros,
+            pressure=np.broadcast_to(self._plus[0][None, :c], (n, c)).copy(), branch_p=zeros,
             slip=np.zeros((n, c), dtype=np.int64), direction=np.zeros(n, dtype=np.int64),
             stack_y=np.zeros((n, c, STACK_DEPTH)), stack_h=np.zeros((n, c, STACK_DEPTH)),
             depth=np.zeros((n, c), dtype=np.int64),
@@ -955,65 +962,104 @@ def loop_energy(history: History, rows: tuple[int, int]) -> FloatArray:
     return np.asarray(np.where(np.abs(energy) <= floor, 0.0, energy), dtype=np.float64)
 
 
-def repeat_section(state: SectionState, m: int) -> SectionState:
-    """``m`` copies of the committed state of one section (every per-section array repeated
-    along its first axis)."""
+def take_sections(state: SectionState, index: IntArray) -> SectionState:
+    """The committed states of the sections ``index`` (a section may be taken several times)."""
     contacts = state.contacts
     if isinstance(contacts, tuple):
         contacts = series.stack_rows(contacts)
     if contacts is not None:
-        contacts = series.ContactState(**{
-            f.name: np.repeat(getattr(contacts, f.name), m, axis=0) for f in fields(series.ContactState)
-        })  # fmt: skip
-    copies = {f.name: getattr(state, f.name) for f in fields(SectionState)}
-    copies = {name: None if value is None else np.repeat(value, m, axis=0) for name, value in copies.items()}
-    copies["contacts"] = contacts
-    return SectionState(**copies)
+        rows = {f.name: getattr(contacts, f.name)[index] for f in fields(series.ContactState)}
+        contacts = series.ContactState(**rows)
+    taken = {f.name: getattr(state, f.name) for f in fields(SectionState) if f.name != "contacts"}
+    taken = {name: None if value is None else value[index] for name, value in taken.items()}
+    return SectionState(**taken, contacts=contacts)
 
 
-def one_step_each(law: HysteresisLaw, state: SectionState, kappa: FloatArray) -> SectionUpdate:
-    """Every curvature of ``kappa`` (m,) reached in one step from the same committed state of
-    one section: M and dM/dkappa at each point of a monotone branch in one vectorised update.
+def one_step_each(law: HysteresisLaw, state: SectionState, kappa: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Every point of ``kappa`` (m, n) reached in one step from the committed state of its
+    section (column): M and dM/dkappa along monotone branches in a few vectorised updates
+    [N m], [N m^2].
 
     A step's result does not depend on its length: the path inside it is monotone, and the
     reversal bookkeeping, the loops it closes, its return to the virgin curve and its slip
     events are all decided by where the new curvature lies (``series.step``; the paper
     reading's events are located exactly in the step, ``HysteresisLaw._update_contacts``). So
-    the points of a branch from a committed state are m independent sections of one update,
-    the same numbers to rounding as m sequential updates (tests/test_hysteresis.py) at the
-    cost of one call instead of m (``cycle_energy``, the reference of ``cablebend bench``).
+    the m points of a branch from a committed state are m independent sections of one update,
+    the same numbers to rounding as m sequential updates (tests/test_hysteresis.py), in
+    updates of at most BRANCH_SECTIONS sections (memory bounded) instead of m of n.
 
     Args:
         law: The section law.
-        state: Committed state of one section.
-        kappa: Curvatures (m,), all on one side of the committed curvature [1/m].
+        state: Committed state of n sections.
+        kappa: Curvatures (m, n) [1/m]; each is reached in its own sense from its section's
+            committed curvature (a point on the other side of it is a reversal from it).
     """
     kappa = np.asarray(kappa, dtype=np.float64)
-    return law.update(repeat_section(state, kappa.size), kappa)
+    m, n = kappa.shape
+    flat = kappa.ravel()  # point p of section i at p * n + i
+    moment, tangent = np.empty(flat.size), np.empty(flat.size)
+    for start in range(0, flat.size, BRANCH_SECTIONS):
+        rows = slice(start, min(start + BRANCH_SECTIONS, flat.size))
+        index = np.arange(rows.start, rows.stop) % n
+        update = law.update(take_sections(state, index), flat[rows])
+        moment[rows], tangent[rows] = update.moment, update.tangent
+    return moment.reshape(m, n), tangent.reshape(m, n)
+
+
+def cycle_energies(
+    law: HysteresisLaw, amplitudes: FloatArray, cycles: int, points_per_cycle: int, wanted: tuple[int, ...]
+) -> tuple[FloatArray, SectionState]:
+    """``loop_energy`` of the closed cycles ``wanted`` (numbers from 1) of ``cycle_path(K, 0,
+    cycles, points_per_cycle)``, one section per amplitude, without the sequential history [J/m].
+
+    The states at +K and -K are exact after one step each (0 -> K, then -K, K, ... : two steps
+    a cycle), and each half of a wanted cycle is a branch from them (``one_step_each``): the
+    same rows, trapezoidal rule and rounding floor as ``loop_energy`` on ``run_history``, equal
+    to it to rounding (tests/test_hysteresis.py), at a cost of the wanted cycles' points as
+    sections of a few updates instead of cycles x points_per_cycle sequential updates.
+
+    Args:
+        law: The section law.
+        amplitudes: K per section (n,) [1/m].
+        cycles, points_per_cycle: As ``cycle_path``.
+        wanted: Cycle numbers whose energies are returned, in that order.
+
+    Returns:
+        The energies (len(wanted), n) [J/m] and the state after the last cycle (at +K).
+    """
+    amplitudes = np.asarray(amplitudes, dtype=np.float64)
+    n = amplitudes.size
+    path = cycle_path(amplitudes, np.zeros(n), cycles, points_per_cycle)
+    top = law.update(law.initial_state(n), amplitudes)  # the first row of cycle 1
+    energies = np.zeros((len(wanted), n))
+    for number, (first, last) in enumerate(path.closed, start=1):
+        bottom = law.update(top.state, -amplitudes)  # at the middle row of the cycle
+        if number in wanted:
+            kappa = path.kappa[first : last + 1]
+            half = (last - first) // 2
+            moment = np.concatenate([top.moment[None, :], _branch(law, top.state, kappa[1 : half + 1]),
+                                     _branch(law, bottom.state, kappa[half + 1 :])])  # fmt: skip
+            history = History(kappa, moment, np.zeros_like(moment))
+            energies[wanted.index(number)] = loop_energy(history, (0, kappa.shape[0] - 1))
+        top = law.update(bottom.state, amplitudes)
+    return energies, top.state
+
+
+def _branch(law: HysteresisLaw, state: SectionState, kappa: FloatArray) -> FloatArray:
+    """M along the branch ``kappa`` (m, n) that reverses from the committed ``state`` [N m]:
+    its first point by one update (the reversal, once per section), the others by
+    ``one_step_each`` from there (continued motion: no reversal bookkeeping per point, a
+    third of the cost)."""
+    first = law.update(state, kappa[0])
+    rest, _ = one_step_each(law, first.state, kappa[1:])
+    return np.concatenate([first.moment[None, :], rest])
 
 
 def cycle_energy(law: HysteresisLaw, amplitude: float, points_per_cycle: int) -> float:
-    """``loop_energy`` of cycle 2 of ``cycle_path([K], [0], 2, points_per_cycle)`` without the
-    sequential history: the states at +K and -K are exact after the steps 0 -> K -> -K -> K
-    (and -> -K), and each half of the cycle is one branch from them (``one_step_each``) [J/m].
-
-    The same rows, the same trapezoidal rule and the same rounding floor as ``loop_energy`` on
-    ``run_history``; equal to it to rounding (tests/test_hysteresis.py).
-    """
-    path = cycle_path(np.array([amplitude]), np.zeros(1), 2, points_per_cycle)
-    first, last = path.closed[-1]
-    kappa = path.kappa[first : last + 1, 0]
-    half = (last - first) // 2
-    state = law.initial_state(1)
-    for target in (amplitude, -amplitude):
-        state = law.update(state, np.array([target])).state
-    top = law.update(state, np.array([amplitude]))  # the state at row `first`
-    bottom = law.update(top.state, np.array([-amplitude]))  # at row `first + half`
-    down = one_step_each(law, top.state, kappa[1 : half + 1])
-    up = one_step_each(law, bottom.state, kappa[half + 1 :])
-    moment = np.concatenate([top.moment, down.moment, up.moment])
-    history = History(kappa[:, None], moment[:, None], np.zeros((kappa.size, 1)))
-    return float(loop_energy(history, (0, kappa.size - 1))[0])
+    """``cycle_energies`` of cycle 2 of two at one amplitude K [1/m] (the reference of
+    ``cablebend bench``'s loop scenes) [J/m]."""
+    energies, _ = cycle_energies(law, np.array([amplitude]), 2, points_per_cycle, (2,))
+    return float(energies[0, 0])
 
 
 def masing_departure(law: HysteresisLaw, amplitude: float, points_per_cycle: int = 1600) -> float:

@@ -571,25 +571,27 @@ def damping_table(
 ) -> Table:
     """Energy dissipated per cycle (last of ``cycles``) against curvature amplitude.
 
-    All amplitudes run at once, one section each (the state is vectorised over sections).
+    All amplitudes run at once, one section each (the state is vectorised over sections); the
+    last two cycles' points are sections of a few updates (``hysteresis.cycle_energies``).
     """
-    from cablebend.hysteresis import cycle_path, loop_energy, run_history
+    from cablebend.hysteresis import cycle_energies
 
     table = Table(DAMPING_COLUMNS)
-    path = cycle_path(amplitudes, np.zeros_like(amplitudes), cycles, points_per_cycle)
     for number, case in enumerate(cases):
         if progress is not None:
             progress(number, len(cases))
-        result = run_history(_hysteresis(cable, case, options), path.kappa)
-        _finite(result.moment, case, "moment")
-        stick = getattr(result.state, "full_stick", None)
+        # The last two cycles by branches from their exact reversal states: the sequential
+        # history's energies to rounding, without its cycles x points_per_cycle updates.
+        (last, before), state = cycle_energies(
+            _hysteresis(cable, case, options), amplitudes, cycles, points_per_cycle, (cycles, cycles - 1)
+        )
+        _finite(np.concatenate([last, before]), case, "energy")
+        stick = getattr(state, "full_stick", None)
         if case.model == "sts" and stick is not None:
             table.notes.append(
                 f"sts at {case.tension:g} N, mu = {case.mu:g}: {int(np.sum(stick))} of {stick.size} amplitudes stayed "
                 "below first slip and ran the closed-form EI_max law; the rest wire by wire"
             )
-        last = loop_energy(result, path.closed[-1])
-        before = loop_energy(result, path.closed[-2])
         _check_energy(last, amplitudes, case, options)
         with np.errstate(divide="ignore", invalid="ignore"):
             change = np.where(before > 0.0, np.abs(last / before - 1.0), 0.0)

@@ -12,7 +12,7 @@ from support import LOCAL_OPTIONS, PAPER_OPTIONS, shipped_cable, wire_loop_work
 
 from cablebend.hysteresis import (
     HysteresisLaw,
-    cycle_energy,
+    cycle_energies,
     cycle_path,
     loop_energy,
     masing_departure,
@@ -127,41 +127,45 @@ ONE_STEP_ATOL_REL = 1e-12
 
 @pytest.mark.parametrize(("model", "options"), MODELS, ids=IDS)
 def test_one_step_each_equals_the_sequential_branch(model: str, options: ModelOptions) -> None:
-    """Each point of a branch reached in one step from the committed reversal state (m sections
-    of one update) has the moment and tangent of the sequential history at that point."""
+    """Each point of a branch reached in one step from the committed reversal state (m x n
+    sections of one update) has the moment and tangent of the sequential history there."""
     law = hysteresis(model=model, options=options)
-    for amplitude in (0.003, 0.03, 0.3):
-        path = cycle_path(np.array([amplitude]), np.zeros(1), 2, 400)
-        sequential = run_history(law, path.kappa)
-        first, last = path.closed[-1]
-        half = (last - first) // 2
-        reversal = run_history(law, path.kappa[: first + 1]).state
-        assert reversal is not None
-        branch = one_step_each(law, reversal, path.kappa[first + 1 : first + half + 1, 0])
-        peak = np.abs(sequential.moment).max()
-        rows = slice(first + 1, first + half + 1)
-        assert np.allclose(branch.moment, sequential.moment[rows, 0], rtol=0.0, atol=ONE_STEP_ATOL_REL * peak)
-        # The branch ends at -K, the earlier reversal point, where the loop closes and the
-        # tangent of continued motion jumps (a kink): there either side is right, decided by
-        # rounding, so tangents are compared inside the branch.
-        inside = slice(first + 1, first + half)
-        assert np.allclose(branch.tangent[:-1], sequential.tangent[inside, 0], rtol=0.0,
-                           atol=ONE_STEP_ATOL_REL * law.law.ei_max)  # fmt: skip
+    amplitudes = np.array([0.003, 0.03, 0.3])
+    path = cycle_path(amplitudes, np.zeros(3), 2, 400)
+    sequential = run_history(law, path.kappa)
+    first, last = path.closed[-1]
+    half = (last - first) // 2
+    reversal = run_history(law, path.kappa[: first + 1]).state
+    assert reversal is not None
+    moment, tangent = one_step_each(law, reversal, path.kappa[first + 1 : first + half + 1])
+    peak = np.abs(sequential.moment).max(axis=0)
+    rows = slice(first + 1, first + half + 1)
+    assert np.all(np.abs(moment - sequential.moment[rows]) <= ONE_STEP_ATOL_REL * peak)
+    # The branch ends at -K, the earlier reversal point, where the loop closes and the
+    # tangent of continued motion jumps (a kink): there either side is right, decided by
+    # rounding, so tangents are compared inside the branch.
+    inside = slice(first + 1, first + half)
+    assert np.all(np.abs(tangent[:-1] - sequential.tangent[inside]) <= ONE_STEP_ATOL_REL * law.law.ei_max)
 
 
 @pytest.mark.parametrize(("model", "options"), MODELS, ids=IDS)
-def test_cycle_energy_by_branches_equals_the_sequential_loop_energy(model: str, options: ModelOptions) -> None:
-    """``cycle_energy`` (the bench's reference) against loop_energy on run_history, same rows."""
+def test_cycle_energies_by_branches_equal_the_sequential_loop_energies(model: str, options: ModelOptions) -> None:
+    """``cycle_energies`` (``damping``, the bench's reference) against loop_energy on
+    run_history, same rows, every cycle of three, and the same final state."""
     law = hysteresis(model=model, options=options)
-    for amplitude in (1e-4, 0.003, 0.03, 0.3):
-        path = cycle_path(np.array([amplitude]), np.zeros(1), 2, 400)
-        history = run_history(law, path.kappa)
-        sequential = float(loop_energy(history, path.closed[-1])[0])
-        first, last = path.closed[-1]
+    amplitudes = np.array([1e-4, 0.003, 0.03, 0.3])
+    path = cycle_path(amplitudes, np.zeros(4), 3, 400)
+    history = run_history(law, path.kappa)
+    energies, final = cycle_energies(law, amplitudes, 3, 400, (3, 1, 2))
+    for row, cycle in enumerate((3, 1, 2)):
+        first, last = path.closed[cycle - 1]
+        sequential = loop_energy(history, (first, last))
         # The loop sum's own rounding scale: the summed |terms| of the trapezoidal rule.
-        k, m = history.kappa[first : last + 1, 0], history.moment[first : last + 1, 0]
-        scale = float(np.sum(np.abs(np.diff(k) * m[1:])))
-        assert abs(cycle_energy(law, amplitude, 400) - sequential) <= ONE_STEP_ATOL_REL * scale
+        k, m = history.kappa[first : last + 1], history.moment[first : last + 1]
+        scale = np.sum(np.abs(np.diff(k, axis=0) * m[1:]), axis=0)
+        assert np.all(np.abs(energies[row] - sequential) <= ONE_STEP_ATOL_REL * scale)
+    assert history.state is not None
+    assert np.allclose(final.delta, history.state.delta, rtol=0.0, atol=ONE_STEP_ATOL_REL * np.abs(final.delta).max())
 
 
 @pytest.mark.parametrize(("model", "options"), MODELS, ids=IDS)
