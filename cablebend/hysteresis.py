@@ -59,8 +59,8 @@ SERIES_STACK_DEPTH = 2
 #: (512 x 28 doubles, 115 kB each) stay in cache. Measured at 10 000 x 61 (series.step alone):
 #: 8.2 us per section whole, 5.1 at 512 rows, 5.6 at 256 and 1024, 7.4 at 128 (issue 10).
 SERIES_BLOCK = 512
-#: Sections per update when the points of branches run as sections (``one_step_each``): one
-#: call's state and temporaries stay bounded (about 6 kB per Cardinal TC section: ~25 MB).
+#: Sections per update when the points of branches of few sections run as sections
+#: (``one_step_each``): one call's state and temporaries stay bounded (a few MB).
 BRANCH_SECTIONS = 4096
 #: Relative rounding floor of a loop-area sum (1600 terms of ~1e-16 relative error each,
 #: with a wide margin): smaller |energies| are elastic loops, reported as 0 [-].
@@ -962,8 +962,9 @@ def loop_energy(history: History, rows: tuple[int, int]) -> FloatArray:
     return np.asarray(np.where(np.abs(energy) <= floor, 0.0, energy), dtype=np.float64)
 
 
-def take_sections(state: SectionState, index: IntArray) -> SectionState:
-    """The committed states of the sections ``index`` (a section may be taken several times)."""
+def take_sections(state: SectionState, index: IntArray | slice) -> SectionState:
+    """The committed states of the sections ``index`` (an index array may take a section
+    several times: copies; a slice: views)."""
     contacts = state.contacts
     if isinstance(contacts, tuple):
         contacts = series.stack_rows(contacts)
@@ -985,8 +986,10 @@ def one_step_each(law: HysteresisLaw, state: SectionState, kappa: FloatArray) ->
     events are all decided by where the new curvature lies (``series.step``; the paper
     reading's events are located exactly in the step, ``HysteresisLaw._update_contacts``). So
     the m points of a branch from a committed state are m independent sections of one update,
-    the same numbers to rounding as m sequential updates (tests/test_hysteresis.py), in
-    updates of at most BRANCH_SECTIONS sections (memory bounded) instead of m of n.
+    the same numbers to rounding as m sequential updates (tests/test_hysteresis.py). Few
+    sections (n < BRANCH_SECTIONS, where an update's cost is numpy's per-call overhead) run
+    BRANCH_SECTIONS // n points per update on one tiled copy of their states; more run one
+    update of the n committed states per point (no copy, the cost of a sequential step).
 
     Args:
         law: The section law.
@@ -996,14 +999,17 @@ def one_step_each(law: HysteresisLaw, state: SectionState, kappa: FloatArray) ->
     """
     kappa = np.asarray(kappa, dtype=np.float64)
     m, n = kappa.shape
-    flat = kappa.ravel()  # point p of section i at p * n + i
-    moment, tangent = np.empty(flat.size), np.empty(flat.size)
-    for start in range(0, flat.size, BRANCH_SECTIONS):
-        rows = slice(start, min(start + BRANCH_SECTIONS, flat.size))
-        index = np.arange(rows.start, rows.stop) % n
-        update = law.update(take_sections(state, index), flat[rows])
-        moment[rows], tangent[rows] = update.moment, update.tangent
-    return moment.reshape(m, n), tangent.reshape(m, n)
+    per_call = max(1, min(m, BRANCH_SECTIONS // n))
+    if per_call > 1:  # point p of section i at row p * n + i of one tiled copy
+        state = take_sections(state, np.tile(np.arange(n), per_call))
+    moment, tangent = np.empty((m, n)), np.empty((m, n))
+    for first in range(0, m, per_call):
+        points = slice(first, min(first + per_call, m))
+        count = points.stop - points.start
+        rows = state if count == per_call else take_sections(state, slice(0, count * n))
+        update = law.update(rows, kappa[points].ravel())
+        moment[points], tangent[points] = update.moment.reshape(count, n), update.tangent.reshape(count, n)
+    return moment, tangent
 
 
 def cycle_energies(
@@ -1030,19 +1036,21 @@ def cycle_energies(
     amplitudes = np.asarray(amplitudes, dtype=np.float64)
     n = amplitudes.size
     path = cycle_path(amplitudes, np.zeros(n), cycles, points_per_cycle)
-    top = law.update(law.initial_state(n), amplitudes)  # the first row of cycle 1
+    start = law.update(law.initial_state(n), amplitudes)  # at +K: the first row of cycle 1
+    state, peak = start.state, start.moment
     energies = np.zeros((len(wanted), n))
     for number, (first, last) in enumerate(path.closed, start=1):
-        bottom = law.update(top.state, -amplitudes)  # at the middle row of the cycle
-        if number in wanted:
-            kappa = path.kappa[first : last + 1]
-            half = (last - first) // 2
-            moment = np.concatenate([top.moment[None, :], _branch(law, top.state, kappa[1 : half + 1]),
-                                     _branch(law, bottom.state, kappa[half + 1 :])])  # fmt: skip
+        kappa = path.kappa[first : last + 1]
+        half = (last - first) // 2
+        down = _branch(law, state, kappa[1 : half + 1]) if number in wanted else None
+        state = law.update(state, -amplitudes).state  # at -K, the middle row (the state at +K let go)
+        if down is not None:
+            moment = np.concatenate([peak[None, :], down, _branch(law, state, kappa[half + 1 :])])
             history = History(kappa, moment, np.zeros_like(moment))
             energies[wanted.index(number)] = loop_energy(history, (0, kappa.shape[0] - 1))
-        top = law.update(bottom.state, amplitudes)
-    return energies, top.state
+        back = law.update(state, amplitudes)  # at +K, the last row
+        state, peak = back.state, back.moment
+    return energies, state
 
 
 def _branch(law: HysteresisLaw, state: SectionState, kappa: FloatArray) -> FloatArray:

@@ -119,9 +119,10 @@ def test_results_do_not_depend_on_the_step_size(model: str, options: ModelOption
 
 
 #: A point reached in one step against the same point after ~100 sequential steps: each exact,
-#: they differ by the rounding the sequential states accumulate (measured on the five models
-#: at K = 1e-4 ... 0.3 1/m: <= 1.1e-15 of the peak moment, 5.1e-16 of EI_max in the tangent,
-#: 3.2e-16 of the summed |terms| in the loop energy), asserted at the step-size test's 1e-12.
+#: they differ by the rounding the sequential states accumulate (measured on the five models,
+#: Cardinal, Petunia and S32, K = 1e-4 ... 0.3 1/m: <= 2.2e-15 of the peak moment, 4.4e-16 of
+#: EI_max in the tangent, 4.6e-16 of the summed |terms| in the loop energy), asserted at the
+#: step-size test's 1e-12.
 ONE_STEP_ATOL_REL = 1e-12
 
 
