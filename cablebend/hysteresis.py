@@ -1031,8 +1031,11 @@ def cycle_energies(
         wanted: Cycle numbers whose energies are returned, in that order.
 
     Returns:
-        The energies (len(wanted), n) [J/m] and the state after the last cycle (at +K).
+        The energies (len(wanted), n) [J/m], NaN where a moment of that loop is not finite, and
+        the state after the last cycle (at +K).
     """
+    if not all(1 <= number <= cycles for number in wanted):
+        raise ValueError(f"wanted cycles {wanted} outside 1 ... {cycles}")
     amplitudes = np.asarray(amplitudes, dtype=np.float64)
     n = amplitudes.size
     path = cycle_path(amplitudes, np.zeros(n), cycles, points_per_cycle)
@@ -1047,7 +1050,9 @@ def cycle_energies(
         if down is not None:
             moment = np.concatenate([peak[None, :], down, _branch(law, state, kappa[half + 1 :])])
             history = History(kappa, moment, np.zeros_like(moment))
-            energies[wanted.index(number)] = loop_energy(history, (0, kappa.shape[0] - 1))
+            energy = loop_energy(history, (0, kappa.shape[0] - 1))
+            # A non-finite moment anywhere on the loop is a NaN energy (never a rounded-off 0).
+            energies[wanted.index(number)] = np.where(np.all(np.isfinite(moment), axis=0), energy, np.nan)
         back = law.update(state, amplitudes)  # at +K, the last row
         state, peak = back.state, back.moment
     return energies, state
@@ -1056,8 +1061,7 @@ def cycle_energies(
 def _branch(law: HysteresisLaw, state: SectionState, kappa: FloatArray) -> FloatArray:
     """M along the branch ``kappa`` (m, n) that reverses from the committed ``state`` [N m]:
     its first point by one update (the reversal, once per section), the others by
-    ``one_step_each`` from there (continued motion: no reversal bookkeeping per point, a
-    third of the cost)."""
+    ``one_step_each`` from there (continued motion: no reversal bookkeeping per point)."""
     first = law.update(state, kappa[0])
     rest, _ = one_step_each(law, first.state, kappa[1:])
     return np.concatenate([first.moment[None, :], rest])

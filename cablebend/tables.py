@@ -585,7 +585,7 @@ def damping_table(
         (last, before), state = cycle_energies(
             _hysteresis(cable, case, options), amplitudes, cycles, points_per_cycle, (cycles, cycles - 1)
         )
-        _finite(np.concatenate([last, before]), case, "energy")
+        _finite(np.concatenate([last, before]), case, "moment")  # NaN where a loop's moment is not
         stick = getattr(state, "full_stick", None)
         if case.model == "sts" and stick is not None:
             table.notes.append(

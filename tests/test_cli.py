@@ -338,6 +338,33 @@ def test_analysis_failure_exit_1_and_no_file(tmp_path: Path, monkeypatch: pytest
     assert not target.exists()
 
 
+@pytest.mark.parametrize("bad", [np.nan, np.inf])
+def test_damping_non_finite_moment_exit_1_and_no_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                                      bad: float) -> None:  # fmt: skip
+    """A non-finite moment on a loop (evaluated by branches, hysteresis.cycle_energies) is an
+    analysis failure, never an energy: an infinite one would give inf - inf terms or an
+    infinite energy under an infinite rounding floor, i.e. NaN or 0 without the check."""
+    import cablebend.hysteresis
+
+    original = cablebend.hysteresis.HysteresisLaw.update
+    calls = []
+
+    def poisoned(self: object, state: object, kappa: np.ndarray) -> object:
+        res = original(self, state, kappa)  # type: ignore[arg-type]
+        if kappa.size > 3 and not calls:  # one point of one branch, not the steps to the reversals
+            calls.append(kappa.size)
+            res.moment[kappa.size // 2] = bad
+        return res
+
+    monkeypatch.setattr(cablebend.hysteresis.HysteresisLaw, "update", poisoned)
+    target = tmp_path / "d.csv"
+    code, out, err = run("damping", "cardinal", "--amplitudes", "0.01,0.1", "-o", str(target))
+    assert code == 1
+    assert out == ""
+    assert "non-finite moment" in err
+    assert not target.exists()
+
+
 # ------------------------------------------------------------------ loop, damping
 def test_loop_csv_and_energy_file(tmp_path: Path) -> None:
     from cablebend.tables import ENERGY_COLUMNS, LOOP_COLUMNS
