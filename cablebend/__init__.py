@@ -42,6 +42,7 @@ _EXPORTS = {
     "cycle_path": "cablebend.hysteresis",
     "run_history": "cablebend.hysteresis",
     "loop_energy": "cablebend.hysteresis",
+    "cycle_energies": "cablebend.hysteresis",
     "Case": "cablebend.cases",
     "build_cases": "cablebend.cases",
     "parse_tensions": "cablebend.cases",
