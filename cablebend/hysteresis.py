@@ -969,8 +969,7 @@ def take_sections(state: SectionState, index: IntArray | slice) -> SectionState:
     if isinstance(contacts, tuple):
         contacts = series.stack_rows(contacts)
     if contacts is not None:
-        rows = {f.name: getattr(contacts, f.name)[index] for f in fields(series.ContactState)}
-        contacts = series.ContactState(**rows)
+        contacts = series.row_block(contacts, index)
     taken = {f.name: getattr(state, f.name) for f in fields(SectionState) if f.name != "contacts"}
     taken = {name: None if value is None else value[index] for name, value in taken.items()}
     return SectionState(**taken, contacts=contacts)

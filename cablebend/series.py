@@ -270,8 +270,9 @@ def keep_rows(keep: np.ndarray, committed: ContactState, trial: ContactState) ->
     return ContactState(**values)
 
 
-def row_block(state: ContactState, rows: slice) -> ContactState:
-    """The elements of the sections ``rows`` (views, not copies)."""
+def row_block(state: ContactState, rows: slice | IntArray) -> ContactState:
+    """The elements of the sections ``rows``: views for a slice, copies for an index array
+    (which may take a section several times)."""
     return ContactState(**{f.name: getattr(state, f.name)[rows] for f in fields(ContactState)})
 
 
